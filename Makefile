@@ -1,0 +1,45 @@
+# Two commands do all the set-up on a fresh machine with Python 3.11:
+#   make book   -> .venv with the pinned requirements, the package (editable), the HTML book
+#   make test   -> the same bootstrap, the unit tests, then a clean book build as the
+#                  integration test (every notebook executed from scratch, warnings are errors)
+PYTHON ?= python3.11
+VENV   := .venv
+PY     := $(VENV)/bin/python
+STAMP  := $(VENV)/.installed
+JB_FLAGS := -W -n --keep-going
+
+.PHONY: book test unit book-clean chapter bench clean venv
+
+$(STAMP): requirements.txt pyproject.toml
+	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "need $(PYTHON) on PATH (or make PYTHON=/path/to/python3.11)"; exit 1; }
+	test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -r requirements.txt
+	$(PY) -m pip install --quiet --no-deps --no-build-isolation -e .
+	touch $(STAMP)
+
+venv: $(STAMP)
+
+# The HTML book, every notebook executed from scratch (no cache is reused).
+book: $(STAMP)
+	rm -rf _build
+	$(VENV)/bin/jupyter-book build . --all $(JB_FLAGS)
+	@echo "book: open _build/html/index.html"
+
+unit: $(STAMP)
+	$(PY) -m pytest -q -m "not book"
+
+test: $(STAMP)
+	$(PY) -m pytest -q -m "not book"
+	$(PY) -m pytest -q -m book
+
+# Rebuild one chapter quickly: make chapter CH=book/kinematics.md
+chapter: $(STAMP)
+	@test -n "$(CH)" || { echo "usage: make chapter CH=book/<chapter>.md"; exit 2; }
+	$(PY) tools/build_chapter.py $(CH)
+
+bench: $(STAMP)
+	$(PY) benchmarks/run.py
+
+clean:
+	rm -rf _build book/_static/data

@@ -1,0 +1,53 @@
+# Jupyter Book 1.x configuration. The test build (make test / CI) executes every notebook from
+# scratch: execute_notebooks is forced here and the Makefile deletes _build first.
+title: "Slider-crank vibrations, reproduced"
+author: "the slidercrank authors"
+copyright: "2026"
+only_build_toc_files: true
+exclude_patterns: [".venv/*", "src/*", "tests/*", "_build/*", "benchmarks/*", "README.md", "**.ipynb_checkpoints", ".pytest_cache/*", ".hypothesis/*"]
+
+execute:
+  execute_notebooks: force
+  timeout: 600
+  allow_errors: false
+  raise_on_error: true
+  stderr_output: show
+
+parse:
+  myst_enable_extensions:
+    - dollarmath
+    - amsmath
+    - colon_fence
+    - deflist
+    - substitution
+
+bibtex_bibfiles:
+  - book/references.bib
+
+repository:
+  url: https://github.com/slidercrank/slidercrank
+  path_to_book: ""
+  branch: main
+
+html:
+  use_repository_button: false
+  use_issues_button: false
+
+launch_buttons:
+  notebook_interface: classic
+
+sphinx:
+  recursive_update: true
+  extra_extensions:
+    - sphinx.ext.autodoc
+    - sphinx.ext.napoleon
+  config:
+    bibtex_reference_style: author_year
+    numfig: true
+    math_numfig: true
+    numfig_secnum_depth: 1
+    nb_merge_streams: true
+    napoleon_numpy_docstring: true
+    napoleon_google_docstring: false
+    autodoc_typehints: none
+    nitpicky: false

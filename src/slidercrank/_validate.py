@@ -1,0 +1,78 @@
+"""Input validation shared by every module.
+
+Every public function checks its arguments with these helpers so that bad input fails
+loudly with a `ValueError` that names the parameter, the value received and the admissible
+range, instead of producing a silent NaN curve.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["finite", "positive", "nonnegative", "in_range", "integer_at_least", "choice"]
+
+
+def _show(value) -> str:
+    arr = np.asarray(value)
+    if arr.ndim == 0:
+        return repr(arr.item())
+    return f"array of shape {arr.shape}"
+
+
+def finite(name: str, value) -> np.ndarray:
+    """Return `value` as a float array; raise if it is non-numeric or has NaN/inf."""
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a real number or array of real numbers, got {value!r}") from None
+    if not np.all(np.isfinite(arr)):
+        bad = arr[~np.isfinite(arr)].ravel()[0] if arr.ndim else arr.item()
+        raise ValueError(f"{name} must be finite, got {bad!r} (in {_show(value)})")
+    return arr
+
+
+def positive(name: str, value) -> np.ndarray:
+    """Finite and > 0 (elementwise)."""
+    arr = finite(name, value)
+    if np.any(arr <= 0):
+        bad = arr[arr <= 0].ravel()[0]
+        raise ValueError(f"{name} must be > 0, got {bad!r}; admissible range (0, inf)")
+    return arr
+
+
+def nonnegative(name: str, value) -> np.ndarray:
+    """Finite and >= 0 (elementwise)."""
+    arr = finite(name, value)
+    if np.any(arr < 0):
+        bad = arr[arr < 0].ravel()[0]
+        raise ValueError(f"{name} must be >= 0, got {bad!r}; admissible range [0, inf)")
+    return arr
+
+
+def in_range(name: str, value, lo=-np.inf, hi=np.inf, lo_open=False, hi_open=False) -> np.ndarray:
+    """Finite and inside [lo, hi] (open ends as requested), elementwise."""
+    arr = finite(name, value)
+    bad_lo = arr <= lo if lo_open else arr < lo
+    bad_hi = arr >= hi if hi_open else arr > hi
+    bad = bad_lo | bad_hi
+    if np.any(bad):
+        v = arr[bad].ravel()[0]
+        left = "(" if lo_open else "["
+        right = ")" if hi_open else "]"
+        raise ValueError(f"{name} must lie in {left}{lo}, {hi}{right}, got {v!r}")
+    return arr
+
+
+def integer_at_least(name: str, value, minimum: int) -> int:
+    """A Python int >= minimum (bools rejected)."""
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
+        raise ValueError(f"{name} must be an integer >= {minimum}, got {value!r}")
+    if value < minimum:
+        raise ValueError(f"{name} must be an integer >= {minimum}, got {value!r}")
+    return int(value)
+
+
+def choice(name: str, value, options) -> str:
+    """One of a fixed set of strings."""
+    if value not in options:
+        raise ValueError(f"{name} must be one of {sorted(options)!r}, got {value!r}")
+    return value

@@ -1,0 +1,97 @@
+"""The book build is the integration test: every notebook executes, any warning fails it.
+
+Both tests are marked ``book``; ``make test`` runs them after the unit tests.
+"""
+from __future__ import annotations
+
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+JB = str(Path(sys.executable).parent / "jupyter-book")
+FLAGS = ["--all", "-W", "-n", "--keep-going"]
+HEADER = """---
+jupytext:
+  text_representation:
+    extension: .md
+    format_name: myst
+    format_version: 0.13
+kernelspec:
+  display_name: Python 3
+  language: python
+  name: python3
+---
+"""
+
+pytestmark = pytest.mark.book
+
+
+def toc_files(toc: dict) -> list[str]:
+    files = [toc["root"]]
+    for part in toc.get("parts", [{"chapters": toc.get("chapters", [])}]):
+        for ch in part.get("chapters", []):
+            files.append(ch["file"])
+            files.extend(s["file"] for s in ch.get("sections", []))
+    return files
+
+
+def tiny_book(tmp_path: Path, cell: str) -> Path:
+    """A throw-away book with this project's configuration and one chapter."""
+    (tmp_path / "book").mkdir()
+    shutil.copy(ROOT / "_config.yml", tmp_path / "_config.yml")
+    shutil.copy(ROOT / "book" / "references.bib", tmp_path / "book" / "references.bib")
+    (tmp_path / "_toc.yml").write_text("format: jb-book\nroot: book/page\n")
+    (tmp_path / "book" / "page.md").write_text(
+        HEADER + "\n# A page\n\n```{code-cell} ipython3\n" + cell + "\n```\n")
+    return tmp_path
+
+
+@pytest.mark.parametrize("cell, should_pass", [("x = 1 + 1", True), ("raise RuntimeError('boom')", False)])
+def test_a_raising_cell_fails_the_build(tmp_path, cell, should_pass):
+    """With this config a cell that raises makes the build exit non-zero (and a clean one does
+    not), so a broken chapter cannot hide in a report file."""
+    book = tiny_book(tmp_path, cell)
+    proc = subprocess.run([JB, "build", str(book), *FLAGS], capture_output=True, text=True, timeout=600)
+    assert (proc.returncode == 0) == should_pass, proc.stdout[-3000:] + proc.stderr[-3000:]
+
+
+def test_config_makes_the_build_a_real_test():
+    cfg = yaml.safe_load((ROOT / "_config.yml").read_text())
+    assert cfg["execute"]["execute_notebooks"] == "force"
+    assert cfg["execute"]["raise_on_error"] is True
+    assert cfg["execute"]["allow_errors"] is False
+    assert cfg["repository"]["branch"] == "main"
+    for pattern in (".venv/*", "src/*", "tests/*"):
+        assert pattern in cfg["exclude_patterns"]
+    assert cfg["bibtex_bibfiles"] == ["book/references.bib"]
+    n_bib = sum("{bibliography}" in p.read_text() for p in (ROOT / "book").glob("*.md"))
+    assert n_bib == 1
+
+
+def test_the_book_builds_from_scratch():
+    """Clean build of the whole book; every page of the table of contents and every figure
+    is produced."""
+    shutil.rmtree(ROOT / "_build", ignore_errors=True)
+    proc = subprocess.run([JB, "build", str(ROOT), *FLAGS], capture_output=True, text=True, timeout=3600)
+    log = proc.stdout + proc.stderr
+    assert proc.returncode == 0, log[-6000:]
+    assert not re.search(r"\bWARNING\b(?!.*Kernel is running over TCP)", "\n".join(
+        line for line in log.splitlines() if "Kernel is running over TCP" not in line)), log[-6000:]
+    html = ROOT / "_build" / "html"
+    toc = yaml.safe_load((ROOT / "_toc.yml").read_text())
+    for f in toc_files(toc):
+        page = html / (f + ".html")
+        assert page.exists(), f"missing page {page}"
+        text = page.read_text()
+        assert "Traceback" not in text, f"traceback rendered in {page}"
+    chapters = [f for f in toc_files(toc) if (ROOT / (f + ".md")).read_text().count("{glue:figure}")]
+    for f in chapters:
+        n_fig = (ROOT / (f + ".md")).read_text().count("{glue:figure}")
+        n_img = (html / (f + ".html")).read_text().count("<img")
+        assert n_img >= n_fig, f"{f}: {n_fig} figures declared, {n_img} images rendered"
