@@ -8,7 +8,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 JB_FLAGS := -W -n --keep-going
 
-.PHONY: book test unit book-clean chapter bench clean venv
+.PHONY: book test unit book-clean chapter bench clean venv reproducible offline
 
 $(STAMP): requirements.txt pyproject.toml
 	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "need $(PYTHON) on PATH (or make PYTHON=/path/to/python3.11)"; exit 1; }
@@ -43,3 +43,16 @@ bench: $(STAMP)
 
 clean:
 	rm -rf _build book/_static/data
+
+# Two clean builds must render identical text (every glued number, table and caption).
+reproducible: $(STAMP)
+	rm -rf _build && $(VENV)/bin/jupyter-book build . --all $(JB_FLAGS)
+	$(PY) tools/glued_values.py _build/html > .repro-1.json
+	rm -rf _build && $(VENV)/bin/jupyter-book build . --all $(JB_FLAGS)
+	$(PY) tools/glued_values.py _build/html > .repro-2.json
+	$(PY) tools/glued_values.py --compare .repro-1.json .repro-2.json
+
+# The book builds with no network once installed (loopback only, for the Jupyter kernel).
+offline: $(STAMP)
+	rm -rf _build
+	unshare -n sh -c 'ip link set lo up && $(VENV)/bin/jupyter-book build . --all $(JB_FLAGS)'

@@ -50,4 +50,7 @@ sphinx:
     napoleon_numpy_docstring: true
     napoleon_google_docstring: false
     autodoc_typehints: none
-    nitpicky: false
+    # numpydoc type fields ("array_like", "float or array_like") are prose, not cross-references
+    nitpick_ignore_regex:
+      - ["py:class", ".*"]
+    napoleon_use_rtype: false

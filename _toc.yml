@@ -9,4 +9,5 @@ parts:
   - caption: Appendices
     chapters:
       - file: book/nomenclature
+      - file: book/api
       - file: book/references

@@ -1,6 +1,6 @@
 """Every seed-versus-book comparison in one pandas DataFrame.
 
-Each chapter topic has a submodule of :mod:`slidercrank.checks` with a function ``rows()``
+Each chapter topic has a submodule of ``slidercrank.checks`` with a function ``rows()``
 that computes its numbers with the package and returns a list of :class:`Row`.  The verdict of
 a row is *derived* from its numbers: ``agrees = |computed - published| <= tolerance``; nobody
 types a verdict.  A row that does not agree must say why in ``note``.
