@@ -6,6 +6,11 @@ parts:
   - caption: The rigid linkage
     chapters:
       - file: book/kinematics
+  - caption: The elastic connecting rod
+    chapters:
+      - file: book/elastic_rod
+      - file: book/modal_response
+      - file: book/finite_differences
   - caption: Appendices
     chapters:
       - file: book/nomenclature

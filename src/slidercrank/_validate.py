@@ -25,7 +25,7 @@ def finite(name: str, value) -> np.ndarray:
     except (TypeError, ValueError):
         raise ValueError(f"{name} must be a real number or array of real numbers, got {value!r}") from None
     if not np.all(np.isfinite(arr)):
-        bad = arr[~np.isfinite(arr)].ravel()[0] if arr.ndim else arr.item()
+        bad = arr[~np.isfinite(arr)].ravel()[0].item() if arr.ndim else arr.item()
         raise ValueError(f"{name} must be finite, got {bad!r} (in {_show(value)})")
     return arr
 
@@ -34,7 +34,7 @@ def positive(name: str, value) -> np.ndarray:
     """Finite and > 0 (elementwise)."""
     arr = finite(name, value)
     if np.any(arr <= 0):
-        bad = arr[arr <= 0].ravel()[0]
+        bad = arr[arr <= 0].ravel()[0].item()
         raise ValueError(f"{name} must be > 0, got {bad!r}; admissible range (0, inf)")
     return arr
 
@@ -43,7 +43,7 @@ def nonnegative(name: str, value) -> np.ndarray:
     """Finite and >= 0 (elementwise)."""
     arr = finite(name, value)
     if np.any(arr < 0):
-        bad = arr[arr < 0].ravel()[0]
+        bad = arr[arr < 0].ravel()[0].item()
         raise ValueError(f"{name} must be >= 0, got {bad!r}; admissible range [0, inf)")
     return arr
 
@@ -55,7 +55,7 @@ def in_range(name: str, value, lo=-np.inf, hi=np.inf, lo_open=False, hi_open=Fal
     bad_hi = arr >= hi if hi_open else arr > hi
     bad = bad_lo | bad_hi
     if np.any(bad):
-        v = arr[bad].ravel()[0]
+        v = arr[bad].ravel()[0].item()
         left = "(" if lo_open else "["
         right = ")" if hi_open else "]"
         raise ValueError(f"{name} must lie in {left}{lo}, {hi}{right}, got {v!r}")
