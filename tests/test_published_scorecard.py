@@ -37,7 +37,8 @@ def test_scorecard_verdicts_follow_from_numbers():
     assert len(card) > 0
     for _, r in card.iterrows():
         assert r["agrees"] == (abs(r["computed"] - r["published"]) <= r["tolerance"]), r["item"]
-        assert r["verdict"] == ("reproduced" if r["agrees"] else "not reproduced")
+        expected = "reproduced" if r["agrees"] else ("contradicted" if r["kind"] == "check" else "not reproduced")
+        assert r["verdict"] == expected
         if not r["agrees"]:
             assert r["note"].strip(), f"disagreeing row without a reason: {r['item']}"
 
@@ -57,6 +58,13 @@ def test_row_bad_input(kw, match):
     args.update(kw)
     with pytest.raises(ValueError, match=match):
         Row(**args)
+
+
+def test_check_rows_that_disagree_contradict():
+    r = Row("x", "Neubauer 1963", "p. 1", 1.0, 2.0, "-", 0.1, note="converged answer differs", kind="check")
+    assert r.verdict == "contradicted"
+    with pytest.raises(ValueError, match="kind must be one of"):
+        Row("x", "Neubauer 1963", "p. 1", 1.0, 1.0, "-", 0.1, kind="guess")
 
 
 def test_build_rejects_unknown_topic():

@@ -4,6 +4,13 @@ Each chapter topic has a submodule of ``slidercrank.checks`` with a function ``r
 that computes its numbers with the package and returns a list of :class:`Row`.  The verdict of
 a row is *derived* from its numbers: ``agrees = |computed - published| <= tolerance``; nobody
 types a verdict.  A row that does not agree must say why in ``note``.
+
+Two kinds of row:
+
+* ``kind="reproduction"``: the book redoes the authors' own computation (their equations, their
+  scheme); a disagreement means the number is *not reproduced*.
+* ``kind="check"``: the book's independent, converged answer to the question the number answers;
+  a disagreement means the book *contradicts* the published number.
 """
 from __future__ import annotations
 
@@ -17,7 +24,9 @@ import pandas as pd
 __all__ = ["Row", "row_from_published", "build", "topics", "summary"]
 
 COLUMNS = ["item", "seed", "source", "published", "computed", "unit", "tolerance",
-           "difference", "agrees", "verdict", "note", "section", "topic"]
+           "difference", "agrees", "kind", "verdict", "note", "section", "topic"]
+KINDS = ("reproduction", "check")
+VERDICTS = ("reproduced", "not reproduced", "contradicted")
 
 
 @dataclass(frozen=True)
@@ -38,8 +47,11 @@ class Row:
     note: str = ""
     section: str = ""
     topic: str = field(default="")
+    kind: str = "reproduction"
 
     def __post_init__(self):
+        if self.kind not in KINDS:
+            raise ValueError(f"Row {self.item!r}: kind must be one of {KINDS}, got {self.kind!r}")
         for name in ("published", "computed", "tolerance"):
             v = getattr(self, name)
             if not isinstance(v, (int, float)) or isinstance(v, bool):
@@ -64,18 +76,20 @@ class Row:
 
     @property
     def verdict(self) -> str:
-        return "reproduced" if self.agrees else "not reproduced"
+        if self.agrees:
+            return "reproduced"
+        return "contradicted" if self.kind == "check" else "not reproduced"
 
     def as_dict(self) -> dict:
         return {c: getattr(self, c) for c in COLUMNS}
 
 
 def row_from_published(entry, computed: float, tolerance: float, note: str = "",
-                       section: str = "", item: str | None = None) -> Row:
+                       section: str = "", item: str | None = None, kind: str = "reproduction") -> Row:
     """A :class:`Row` for a :class:`slidercrank.published.Published` entry."""
     return Row(item=item or entry.description, seed=entry.seed, source=entry.source,
                published=float(entry.value), computed=float(computed), unit=entry.unit,
-               tolerance=float(tolerance), note=note, section=section)
+               tolerance=float(tolerance), note=note, section=section, kind=kind)
 
 
 def topics() -> list[str]:

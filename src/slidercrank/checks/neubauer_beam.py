@@ -82,7 +82,8 @@ def rows() -> list[Row]:
                     name = "crank angle" if what == "theta" else "amplitude"
                     out.append(row_from_published(
                         e, val, tol, note=note, section=SECTION,
-                        item=f"Table 1 ({eq}) peak {i} {name}: {label}"))
+                        item=f"Table 1 ({eq}) peak {i} {name}: {label}",
+                        kind="check" if sch == "converged" else "reproduction"))
     flag, top = unstable_at(5.0)
     heavy = float(beam.scheme_mode_properties(TABLE1.S, TABLE1.Z, 50, 5.0, m=[1]).effective_mass[0])
     out.append(row_from_published(

@@ -47,14 +47,14 @@ def rows() -> list[Row]:
         if fig == "Figure 13":
             err, q = ry_error(1.0 / L_over_r, mr)
             out.append(row_from_published(
-                published.get("neubauer.appB.Ry_over_Q_error"), err, PLOT_TOLERANCE, section=SECTION,
+                published.get("neubauer.appB.Ry_over_Q_error"), err, PLOT_TOLERANCE, section=SECTION, kind="check",
                 item=f"{fig}: max |Ry/Q + sin(theta)|, L/r = {L_over_r:g}, M3/M4 = {mr:g}",
                 note="" if err <= PLOT_TOLERANCE else
                 f"Ry carries a second harmonic of relative size ~r/L; best Q = {q:.3f} M3 r w^2"))
             continue
         err = float(reactions.axial_approximation_error(1.0 / L_over_r, mr))
         out.append(row_from_published(
-            e17, err, PLOT_TOLERANCE, section=SECTION,
+            e17, err, PLOT_TOLERANCE, section=SECTION, kind="check",
             item=f"{fig}: max |Rx/K + cos(theta)|, L/r = {L_over_r:g}, M3/M4 = {mr:g}",
             note="" if err <= PLOT_TOLERANCE else
             "-K cos(theta) drops the second harmonic of the piston and rod inertia, "
