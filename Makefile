@@ -39,7 +39,7 @@ chapter: $(STAMP)
 	$(PY) tools/build_chapter.py $(CH)
 
 bench: $(STAMP)
-	$(PY) benchmarks/run.py
+	$(PY) benchmarks/run.py --book
 
 clean:
 	rm -rf _build book/_static/data

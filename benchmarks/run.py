@@ -1,6 +1,9 @@
 """Time every solver against a plain baseline measured in the same run.
 
-Usage: python benchmarks/run.py [name-filter]
+Usage: python benchmarks/run.py [--book] [name-filter]
+
+With ``--book`` it also times a clean build of the whole book (every notebook executed), the
+number that decides how long CI and a reader's ``make book`` take.
 
 Each ``benchmarks/bench_*.py`` defines ``BENCHMARKS``, a list of :class:`Benchmark`.  For each
 one this prints the solver's best time over ``repeat`` runs, the baseline's, and the ratio
@@ -12,6 +15,8 @@ from __future__ import annotations
 import importlib.util
 import os
 import platform
+import shutil
+import subprocess
 import sys
 import time
 from dataclasses import dataclass
@@ -50,7 +55,23 @@ def load():
     return out
 
 
+def book_build_time() -> float:
+    """Seconds for a clean ``jupyter-book build`` of the whole book (raises if it fails)."""
+    root = HERE.parent
+    shutil.rmtree(root / "_build", ignore_errors=True)
+    jb = str(Path(sys.executable).parent / "jupyter-book")
+    t0 = time.perf_counter()
+    proc = subprocess.run([jb, "build", str(root), "--all", "-W", "-n", "--keep-going"],
+                          capture_output=True, text=True)
+    dt = time.perf_counter() - t0
+    if proc.returncode != 0:
+        raise RuntimeError("book build failed:\n" + proc.stdout[-3000:] + proc.stderr[-3000:])
+    return dt
+
+
 def main(argv):
+    book = "--book" in argv
+    argv = [a for a in argv if a != "--book"]
     filt = argv[0] if argv else ""
     rows = []
     for b in load():
@@ -59,7 +80,9 @@ def main(argv):
         t = best_time(b.func, b.repeat)
         tb = best_time(b.baseline, b.repeat)
         rows.append((b.name, t, b.baseline_name, tb, tb / t))
-        print(f"{b.name:<48s} {t*1e3:10.2f} ms | baseline {b.baseline_name:<36s} {tb*1e3:10.2f} ms | ratio {tb/t:8.1f}", flush=True)
+        print(f"{b.name:<48s} {t*1e3:10.2f} ms | baseline {b.baseline_name:<36s} {tb*1e3:10.2f} ms | ratio {tb/t:8.3g}", flush=True)
+    if book:
+        print(f"{'clean book build (all notebooks executed)':<48s} {book_build_time():10.1f} s", flush=True)
     print(f"machine: {platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}, {platform.platform()}")
     return 0
 
