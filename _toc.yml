@@ -11,6 +11,7 @@ parts:
       - file: book/elastic_rod
       - file: book/modal_response
       - file: book/finite_differences
+      - file: book/stability
       - file: book/multibody
   - caption: Appendices
     chapters:
