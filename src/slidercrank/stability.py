@@ -917,7 +917,7 @@ def coupled_boundaries(Z, rho, N, S_min=0.05, S_max=1.0, harmonics=None):
     S_min, S_max : float
         Window.
     harmonics : int, optional
-        Fourier truncation |k| <= harmonics; default covers the highest frequency with margin.
+        Fourier truncation ``|k| <= harmonics``; default covers the highest frequency with margin.
 
     Returns
     -------
