@@ -13,6 +13,9 @@ parts:
       - file: book/finite_differences
       - file: book/stability
       - file: book/multibody
+  - caption: Synthesis
+    chapters:
+      - file: book/synthesis
   - caption: Appendices
     chapters:
       - file: book/nomenclature
