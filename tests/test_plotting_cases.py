@@ -25,7 +25,7 @@ def test_save_csv_bad_frame(tmp_path):
 def test_deg_axis_bad():
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots()
-    with pytest.raises(ValueError, match="revolutions must be > 0"):
+    with pytest.raises(ValueError, match="revolutions must be a finite number > 0"):
         plotting.deg_axis(ax, 0)
     plt.close(fig)
 

@@ -246,6 +246,12 @@ class BeamSolution:
         """The deflection along the rod at the grid angles nearest to ``theta_deg``: columns
         ``theta_deg, x, w``."""
         want = np.atleast_1d(finite("theta_deg", theta_deg))
+        lo, hi = float(self.theta_deg[0]), float(self.theta_deg[-1])
+        if want.size == 0:
+            raise ValueError("theta_deg must hold at least one angle, got an empty array")
+        if np.any((want < lo) | (want > hi)):
+            bad = want[(want < lo) | (want > hi)][0].item()
+            raise ValueError(f"theta_deg must lie in the solved range [{lo!r}, {hi!r}], got {bad!r}")
         idx = np.abs(self.theta_deg[None, :] - want[:, None]).argmin(axis=1)
         return pd.DataFrame({
             "theta_deg": np.repeat(self.theta_deg[idx], self.x.size),

@@ -57,17 +57,32 @@ class Claim:
         for name in ("seed", "claim", "source", "section", "topic", "pattern", "reason"):
             if not str(getattr(self, name)).strip():
                 raise ValueError(f"Claim {self.claim!r}: {name} must not be empty")
-        re.compile(self.pattern)
+        try:
+            re.compile(self.pattern)
+        except re.error as err:
+            raise ValueError(f"Claim {self.claim!r}: pattern is not a valid regular expression ({err})") from None
+        if self.seed not in ("Neubauer 1963", "Ansari & Khan 1986"):
+            raise ValueError(f"Claim {self.claim!r}: seed must be 'Neubauer 1963' or 'Ansari & Khan 1986', got {self.seed!r}")
 
     def rows(self, card: pd.DataFrame) -> pd.DataFrame:
         """The scorecard rows that carry this claim's evidence."""
+        _check_card(card)
         rx = re.compile(self.pattern)
         hit = card["item"].map(lambda item: rx.search(item) is not None).astype(bool)
         return card[(card["topic"] == self.topic) & hit]
 
 
+def _check_card(card, columns=("topic", "item", "agrees", "kind")):
+    if not isinstance(card, pd.DataFrame):
+        raise ValueError(f"card must be a pandas DataFrame from scorecard.build(), got {type(card).__name__}")
+    missing = set(columns) - set(card.columns)
+    if missing:
+        raise ValueError(f"card lacks the columns {sorted(missing)}: pass the DataFrame of scorecard.build()")
+
+
 def verdict_of(rows: pd.DataFrame) -> str:
     """Verdict of a claim from its evidence rows (see the module docstring)."""
+    _check_card(rows, ("agrees", "kind"))
     if len(rows) == 0:
         raise ValueError("a claim needs at least one scorecard row as evidence")
     agree = rows["agrees"].astype(bool)
@@ -156,6 +171,7 @@ def table(card: pd.DataFrame | None = None) -> pd.DataFrame:
     if card is None:
         from . import scorecard
         card = scorecard.build()
+    _check_card(card)
     records = []
     for c in CLAIMS:
         if c.topic not in set(card["topic"]):

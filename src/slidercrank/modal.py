@@ -243,7 +243,12 @@ class ModalResponse:
         return bool(np.any(self.static_limit_exceeded))
 
     def max_abs(self, theta_max_deg: float | None = None) -> np.ndarray:
-        """``max |q|`` per case over the grid (or up to ``theta_max_deg``)."""
+        """``max |q|`` per case over the grid (or up to ``theta_max_deg``, which must lie on or
+        beyond the first grid angle)."""
+        if theta_max_deg is not None:
+            tmax = float(finite("theta_max_deg", theta_max_deg))
+            if tmax < self.theta_deg[0]:
+                raise ValueError(f"theta_max_deg must be >= {self.theta_deg[0]!r} (the start), got {tmax!r}")
         q = self.q if theta_max_deg is None else self.q[..., self.theta_deg <= theta_max_deg + 1e-9]
         return np.max(np.abs(q), axis=-1)
 

@@ -9,6 +9,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import matplotlib as mpl
+import numpy as np
 import matplotlib.pyplot as plt
 import pandas as pd
 
@@ -63,8 +64,10 @@ def save_csv(frame: pd.DataFrame, name: str, folder: str | Path | None = None) -
 
 def deg_axis(ax, revolutions: float = 2.0, step: int = 90) -> None:
     """Label an x axis in crank degrees with ticks every ``step`` degrees."""
-    if revolutions <= 0:
-        raise ValueError(f"revolutions must be > 0, got {revolutions!r}")
+    if not isinstance(revolutions, (int, float)) or isinstance(revolutions, bool) or not np.isfinite(revolutions) or revolutions <= 0:
+        raise ValueError(f"revolutions must be a finite number > 0, got {revolutions!r}")
+    if isinstance(step, bool) or not isinstance(step, int) or step <= 0:
+        raise ValueError(f"step must be an integer number of degrees > 0, got {step!r}")
     ax.set_xlim(0, 360 * revolutions)
     ax.set_xticks(range(0, int(360 * revolutions) + 1, step))
     ax.set_xlabel("crank angle θ (deg)")

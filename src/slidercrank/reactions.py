@@ -163,6 +163,8 @@ def best_Q(mech: SliderCrank, M3, M4, n_theta: int = 721):
 
     Returns ``Q / omega^2``; compare with ``M3 r / 3`` of :func:`transverse_load_constant`.
     """
+    if isinstance(n_theta, bool) or not isinstance(n_theta, (int, np.integer)) or n_theta < 8:
+        raise ValueError(f"n_theta must be an integer >= 8, got {n_theta!r}")
     theta = np.linspace(0.0, 2 * np.pi, n_theta, endpoint=False)
     _, Ry, _ = pin_reactions(mech, theta, 1.0, M3, M4)
     s = np.sin(theta)

@@ -87,6 +87,9 @@ class Row:
 def row_from_published(entry, computed: float, tolerance: float, note: str = "",
                        section: str = "", item: str | None = None, kind: str = "reproduction") -> Row:
     """A :class:`Row` for a :class:`slidercrank.published.Published` entry."""
+    from .published import Published
+    if not isinstance(entry, Published):
+        raise ValueError(f"entry must be a slidercrank.published.Published, got {type(entry).__name__}")
     return Row(item=item or entry.description, seed=entry.seed, source=entry.source,
                published=float(entry.value), computed=float(computed), unit=entry.unit,
                tolerance=float(tolerance), note=note, section=section, kind=kind)
@@ -113,6 +116,8 @@ def build(only: list[str] | None = None) -> pd.DataFrame:
         agrees, verdict, note, section, topic``.
     """
     names = topics()
+    if only is not None and (isinstance(only, str) or not all(isinstance(o, str) for o in only)):
+        raise ValueError(f"only must be a list of topic names, got {only!r}")
     if only is not None:
         unknown = sorted(set(only) - set(names))
         if unknown:
@@ -130,5 +135,10 @@ def build(only: list[str] | None = None) -> pd.DataFrame:
 
 def summary(frame: pd.DataFrame) -> pd.DataFrame:
     """Counts of rows by seed and verdict."""
+    if not isinstance(frame, pd.DataFrame):
+        raise ValueError(f"frame must be a pandas DataFrame from build(), got {type(frame).__name__}")
+    missing = {"seed", "verdict"} - set(frame.columns)
+    if missing:
+        raise ValueError(f"frame lacks the columns {sorted(missing)}: pass the DataFrame of build()")
     return (frame.groupby(["seed", "verdict"]).size().unstack(fill_value=0)
             .rename_axis(None, axis=1))

@@ -10,6 +10,7 @@ comment saying why.
 from __future__ import annotations
 
 import importlib
+import math
 import pkgutil
 from dataclasses import dataclass
 
@@ -50,6 +51,10 @@ class Published:
     readout: str = "printed"
 
     def __post_init__(self):
+        if not isinstance(self.key, str) or not self.key.strip():
+            raise ValueError(f"published entry key must be a non-empty string, got {self.key!r}")
+        if isinstance(self.value, bool) or not isinstance(self.value, (int, float)) or not math.isfinite(self.value):
+            raise ValueError(f"published entry {self.key!r}: value must be a finite number, got {self.value!r}")
         if not self.source.strip():
             raise ValueError(f"published entry {self.key!r} has no source")
         if self.readout not in ("printed", "figure"):
@@ -70,7 +75,10 @@ def all_entries() -> list[Published]:
 
 
 def get(key: str) -> Published:
-    """The entry with this key (``KeyError`` naming close matches if absent)."""
+    """The entry with this key; ``ValueError`` for a key that is not a non-empty string,
+    ``KeyError`` if no entry has it."""
+    if not isinstance(key, str) or not key.strip():
+        raise ValueError(f"key must be a non-empty string, got {key!r}")
     for e in all_entries():
         if e.key == key:
             return e
