@@ -30,7 +30,8 @@ unit: $(STAMP)
 	$(PY) -m pytest -q -m "not book"
 
 test: $(STAMP)
-	$(PY) -m pytest -q -m "not book"
+	$(PY) -m pytest -q -m "not book" --bad-input-report=.bad-input.json
+	$(PY) tools/bad_input_coverage.py .bad-input.json
 	$(PY) -m pytest -q -m book
 
 # Rebuild one chapter quickly: make chapter CH=book/kinematics.md

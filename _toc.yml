@@ -6,6 +6,10 @@ parts:
   - caption: The rigid linkage
     chapters:
       - file: book/kinematics
+  - caption: The pendulum on a spring
+    chapters:
+      - file: book/pendulum_free
+      - file: book/pendulum_forced
   - caption: The elastic connecting rod
     chapters:
       - file: book/elastic_rod

@@ -30,6 +30,8 @@ def public_callables():
             obj = getattr(mod, n, None)
             if obj is None or getattr(obj, "__module__", None) != mod.__name__:
                 continue
+            if not inspect.isclass(obj) and callable(obj) and hasattr(obj, "__wrapped__"):
+                obj = inspect.unwrap(obj)          # functools.lru_cache and friends
             if inspect.isfunction(obj):
                 if len(inspect.signature(obj).parameters) >= 1:
                     out.append((f"{mod.__name__}.{obj.__qualname__}", [f"{mod.__name__}.{obj.__qualname__}"]))
