@@ -280,6 +280,8 @@ def shoot_free(model, phi_max, x0=None, omega=None, tol=1e-11, maxiter=30) -> Fr
 #: Continuation along the backbone starts at this amplitude (rad) and never steps further.
 BACKBONE_START = 0.1
 BACKBONE_MAX_STEP = 0.1
+#: Largest relative frequency change accepted when jumping across a fold of the family.
+BACKBONE_JUMP = 0.02
 
 
 def backbone(model, phi_max) -> np.ndarray:
@@ -317,15 +319,36 @@ def backbone_orbits(model, phi_max):
     grid = np.unique(np.concatenate([start + BACKBONE_MAX_STEP * np.arange(n_steps + 1), flat]))
     grid = grid[grid <= flat.max()]
     solved = {}
-    x0 = om = None
     prev = None
+
+    def step(prev, a, depth=0):
+        """Shoot at ``a`` from the orbit ``prev``; halve the step where shooting fails (near
+        internal resonances the branch bends sharply)."""
+        if prev is None:
+            return shoot_free(model, a)
+        # secant-free predictor: scale the rest offset with the amplitude
+        guess = prev.x0 * a / prev.phi_max
+        try:
+            return shoot_free(model, a, x0=guess, omega=prev.omega)
+        except RuntimeError:
+            if depth < 4:
+                mid = step(prev, 0.5 * (prev.phi_max + a), depth + 1)
+                return step(mid, a, depth + 1)
+        # Near an internal resonance the family folds in phi_max (x0 swings through a large
+        # excursion, several orbits share one amplitude).  Try rest offsets on both sides and
+        # keep the orbit whose frequency continues the backbone (within BACKBONE_JUMP).
+        for fac in (-1.0, 2.0, -2.0, 4.0, -4.0, 8.0, -8.0):
+            try:
+                o = shoot_free(model, a, x0=fac * guess, omega=prev.omega)
+            except RuntimeError:
+                continue
+            if abs(o.omega - prev.omega) <= BACKBONE_JUMP * prev.omega:
+                return o
+        raise RuntimeError(f"no orbit on the fundamental family found at phi_max = {a!r} "
+                           f"(last orbit: phi_max = {prev.phi_max!r}, omega = {prev.omega!r})")
+
     for a in grid:
-        if prev is not None and om is not None:
-            # secant-free predictor: scale the rest offset with the amplitude
-            x0 = prev.x0 * a / prev.phi_max
-        o = shoot_free(model, a, x0=x0, omega=om)
-        solved[a] = o
-        prev, om = o, o.omega
+        prev = solved[a] = step(prev, a)
     out = np.empty(flat.size, dtype=object)
     for i, a in enumerate(flat):
         out[i] = solved[a]
