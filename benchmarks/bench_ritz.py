@@ -13,7 +13,8 @@ from slidercrank.ritz import paper_model
 MODEL = paper_model()
 W1 = MODEL.linear_modes().frequencies[0]
 PHI = np.linspace(0.05, 2.0, 20)
-FORCES = (10.0, 100.0, 500.0)
+# one forced curve keeps the plain baseline to about a minute (it takes ~1 min per curve)
+FORCES = (10.0,)
 
 
 def solver():
@@ -47,6 +48,6 @@ def baseline():
 
 
 BENCHMARKS = [
-    Benchmark("ritz/periodic: backbone (20) + 3 forced curves", solver, baseline,
+    Benchmark("ritz/periodic: backbone (20) + forced curve 10 lbf", solver, baseline,
               "full-period fsolve shooting, fixed grid", repeat=1),
 ]
