@@ -304,3 +304,20 @@ def test_peaks_table_columns_and_order(undamped):
         sel = (undamped.theta_deg >= 360 * (rec.revolution - 1)) & (undamped.theta_deg <= 360 * rec.revolution)
         ext = undamped.q[sel].max() if rec.kind == "max" else undamped.q[sel].min()
         assert abs(rec.q) >= abs(ext) - 1e-12
+
+
+@pytest.mark.parametrize("n, S, dtheta, match", [
+    (9, 0.2, 0.5, r"beyond the RK4 stability limit for mode n = 9 at S = 0.2"),
+    (1, 50.0, 5.0, r"need dtheta_deg < "),
+    (13, 0.2, 0.25, r"use a smaller step or method='dop853'"),
+])
+def test_rk4_step_beyond_stability_is_refused(n, S, dtheta, match):
+    """A fixed RK4 step with h Omega >= 2.8 would overflow to NaN: refuse it (solve_mode and the
+    plain-loop baseline alike); the adaptive method still solves the same case."""
+    with pytest.raises(ValueError, match=match):
+        modal.solve_mode(n, S, 1.5, 2.0, 12.0, dtheta_deg=dtheta)
+    with pytest.raises(ValueError, match=match):
+        modal.rk4_loop(n, S, 1.5, 2.0, 12.0, dtheta_deg=dtheta)
+    if n == 9:
+        res = modal.solve_mode(n, S, 1.5, 2.0, 12.0, dtheta_deg=dtheta, method="dop853")
+        assert np.all(np.isfinite(res.q))

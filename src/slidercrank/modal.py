@@ -430,6 +430,7 @@ def solve_mode(n, S, Z, r, L, eta=0.0, revolutions=2, dtheta_deg=0.5, method="rk
     method = choice("method", method, ("rk4", "dop853"))
     y0 = np.zeros(case["S"].shape + (2,))
     if method == "rk4":
+        _check_rk4_step(case, theta)
         Y, _ = _rk4_scan(case, theta, y0)
     else:
         rtol = float(positive("rtol", rtol))
@@ -468,6 +469,7 @@ def rk4_loop(n, S, Z, r, L, eta=0.0, revolutions=2, dtheta_deg=0.5):
     case = _cases(n, S, Z, r, L, eta)
     revolutions = integer_at_least("revolutions", revolutions, 1)
     theta = _grid(revolutions * 2 * PI, dtheta_deg)
+    _check_rk4_step(case, theta)
     h = float(theta[1] - theta[0])
     flat = [np.ravel(case[k]) for k in ("n", "S", "Z", "eta", "r", "L")]
     out = np.zeros((flat[0].size, theta.size))
@@ -533,6 +535,25 @@ def _cases(n, S, Z, r, L, eta):
     n, S, Z, r, L, eta = np.broadcast_arrays(n, S, Z, r, L, eta)
     return {"n": n.astype(float), "S": S.astype(float), "Z": Z.astype(float),
             "r": r.astype(float), "L": L.astype(float), "eta": eta.astype(float)}
+
+
+#: Classical RK4 is stable for an oscillator only while h * Omega < 2 sqrt(2); keep a margin.
+RK4_STABILITY = 2.8
+
+
+def _check_rk4_step(case, theta):
+    """Refuse a fixed RK4 step beyond the scheme's stability limit (it would overflow to NaN)."""
+    h = float(theta[1] - theta[0])
+    omega_max = np.sqrt(case["n"] ** 4 * PI**4 * case["S"] + case["n"] ** 2 * PI**2 * case["Z"])
+    worst = int(np.argmax(omega_max)) if omega_max.ndim else 0
+    om = float(np.ravel(omega_max)[worst])
+    if h * om >= RK4_STABILITY:
+        n = int(np.ravel(case["n"])[worst])
+        S = float(np.ravel(case["S"])[worst])
+        limit = np.degrees(RK4_STABILITY / om)
+        raise ValueError(f"dtheta_deg = {np.degrees(h):.6g} is beyond the RK4 stability limit for mode "
+                         f"n = {n} at S = {S:g}: need dtheta_deg < {limit:.4g} (h Omega_max < "
+                         f"{RK4_STABILITY}); use a smaller step or method='dop853'")
 
 
 def _grid(span, dtheta_deg):
