@@ -7,11 +7,17 @@ Usage:
 The text of each chapter page is taken without scripts, styles and images (PNG bytes and the
 random ids that pandas gives styled tables depend on the renderer, not on the numbers), so two
 builds agree exactly when every glued number, table cell and caption agrees.
+
+Wall-clock measurements are the one thing that may differ between two honest builds, so they are
+masked: table columns whose header names a time (``wall``, ``time``, ``(s)``, ``_s``, ``(ms)``),
+numbers directly followed by a time unit (``s``, ``ms``, ``h``), and the speed-up factors quoted as
+"N times less than" or "a ratio of N".
 """
 from __future__ import annotations
 
 import difflib
 import json
+import re
 import sys
 from pathlib import Path
 
@@ -25,8 +31,40 @@ def page_texts(html_root: Path) -> dict[str, str]:
         main = soup.find("main") or soup
         for tag in main.find_all(["script", "style", "img", "svg"]):
             tag.decompose()
-        out[page.name] = " ".join(main.get_text(" ").split())
+        for table in main.find_all("table"):
+            _mask_time_columns(table)
+        out[page.name] = mask_times(" ".join(main.get_text(" ").split()))
     return out
+
+
+TIME_HEADER = re.compile(r"wall|time|seconds|\((m?s)\)|_s$|_ms$", re.I)
+NUMBER = r"[-+]?\d[\d.,]*(?:e[-+]?\d+)?"
+
+
+def _mask_time_columns(table) -> None:
+    header = table.find("thead") or table.find("tr")
+    if header is None:
+        return
+    cells = header.find_all(["th", "td"])
+    cols = [i for i, c in enumerate(cells) if TIME_HEADER.search(c.get_text(" ").strip())]
+    if not cols:
+        return
+    for row in table.find_all("tr"):
+        rc = row.find_all(["th", "td"])
+        # body rows may carry one extra leading index cell
+        shift = len(rc) - len(cells)
+        for i in cols:
+            j = i + shift
+            if 0 <= j < len(rc) and rc[j] not in cells:
+                rc[j].string = "<time>"
+
+
+def mask_times(text: str) -> str:
+    """Replace wall-clock numbers in running text by ``<time>``."""
+    text = re.sub(rf"{NUMBER}(?=\s*(?:ms|s|h)\b)", "<time>", text)
+    text = re.sub(rf"{NUMBER}(?=\s*times less than)", "<time>", text)
+    text = re.sub(rf"(?<=a ratio of\s){NUMBER}", "<time>", text)
+    return text
 
 
 def main(argv: list[str]) -> int:
