@@ -52,3 +52,14 @@ def test_one_title_and_no_matplotlib_use(f):
 @pytest.mark.parametrize("f", CHAPTERS)
 def test_notebook_header(f):
     assert text(f).startswith("---\njupytext:"), f
+
+
+def test_api_page_documents_every_module():
+    import pkgutil
+
+    import slidercrank
+    api = text("book/api")
+    mods = [m.name for m in pkgutil.iter_modules(slidercrank.__path__) if not m.name.startswith("_")
+            and m.name not in ("checks",)]
+    missing = [m for m in mods if f"automodule:: slidercrank.{m}\n" not in api]
+    assert not missing, f"book/api.md lacks {missing}"

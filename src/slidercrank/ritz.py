@@ -242,7 +242,7 @@ class ForcedFirstHarmonic:
         Real roots ``B1 / B1st`` sorted ascending, NaN-padded (signed: > 0 in phase with the
         force at low frequency).
     stable : ndarray of bool, shape (n, 3)
-        Centre/saddle rule of the averaged (slow) flow, see :func:`_centre`.
+        Centre/saddle rule of the averaged (slow) flow, see ``_centre``.
     B1st : float
         Static modal deflection ``F0 X^(1) / k_1`` (length unit).
     phi1, x1 : ndarray, shape (n, 3)
@@ -287,7 +287,7 @@ class AnsariKhanModel:
     C : float, optional
         Damper of ``F_R = C xdot^2`` (lbf s/ft or N s/m); 0 in the paper.
     g : float, optional
-        Gravity (ft/s^2 or m/s^2); default :data:`slidercrank.cases.G_FT`.
+        Gravity (ft/s^2 or m/s^2); default ``slidercrank.cases.G_FT``.
     units : {"ft-lbf-s", "SI"}
         The unit set of all the above (documentation only; no conversion is done here).
     """
@@ -623,7 +623,7 @@ def _centre(ra, C1, C2, C3):
 
 
 def paper_model(units: str = "ft-lbf-s") -> AnsariKhanModel:
-    """The paper's engine (:data:`slidercrank.cases.PAPER_ENGINE`) through eq (1).
+    """The paper's engine (``slidercrank.cases.PAPER_ENGINE``) through eq (1).
 
     Parameters
     ----------
