@@ -46,6 +46,7 @@ from scipy.linalg import cholesky_banded, get_lapack_funcs
 
 from ._validate import choice, finite, integer_at_least, positive
 from .kinematics import G_function, SliderCrank
+from .peaks import _peak_records
 
 __all__ = ["solve_beam", "BeamSolution", "axial_force", "scheme_mode_properties",
            "SchemeModes", "EQUATIONS", "SCHEMES", "mass_ratio",
@@ -219,23 +220,8 @@ class BeamSolution:
         pandas.DataFrame
             Columns ``revolution, kind`` ("max"/"min"), ``theta_deg``, ``w`` (length unit).
         """
-        y = self.midspan
-        th = self.theta_deg
-        h = th[1] - th[0]
-        rev = np.minimum(np.floor(th / 360.0 + 1e-9).astype(int), int(round(th[-1] / 360.0)) - 1)
-        records = []
-        for k in range(int(rev.max()) + 1):
-            idx = np.flatnonzero(rev == k)
-            for kind, sign in (("max", 1.0), ("min", -1.0)):
-                j = idx[np.argmax(sign * y[idx])]
-                t, v = th[j], y[j]
-                if 0 < j < y.size - 1:
-                    a, b, c = y[j - 1], y[j], y[j + 1]
-                    den = a - 2 * b + c
-                    if den != 0:
-                        d = 0.5 * (a - c) / den
-                        t, v = th[j] + d * h, b - 0.25 * (a - c) * d
-                records.append(dict(revolution=k + 1, kind=kind, theta_deg=float(t), w=float(v)))
+        records = [dict(revolution=k, kind=kind, theta_deg=float(np.degrees(t)), w=float(v))
+                   for k, kind, t, v in _peak_records(self.theta, self.midspan)]
         return pd.DataFrame.from_records(records).sort_values("theta_deg").reset_index(drop=True)
 
     def to_frame(self) -> pd.DataFrame:

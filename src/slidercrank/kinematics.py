@@ -31,6 +31,32 @@ from ._validate import finite, positive
 __all__ = ["SliderCrank", "G_function"]
 
 
+def _G(theta, lam):
+    """Unchecked ``G(theta)``, broadcasting over ``theta`` and ``lam``."""
+    s, c = np.sin(theta), np.cos(theta)
+    cphi = np.sqrt(1.0 - (lam * s) ** 2)
+    return s / cphi - lam**2 * c**2 * s / cphi**3
+
+
+def _rigid_motion(r, L, theta, omega):
+    """Unchecked rigid-body rates at constant crank speed, broadcasting over every argument.
+
+    Returns ``phi``, ``cos(phi)``, ``phidot**2`` (8a'), the thesis's ``phiddot`` (10a') and the
+    piston acceleration ``xddot_B``: the one place these formulas live, shared by
+    :class:`SliderCrank`, :mod:`slidercrank.reactions` and :mod:`slidercrank.multibody`.
+    """
+    lam = r / L
+    s, c = np.sin(theta), np.cos(theta)
+    cphi = np.sqrt(1.0 - (lam * s) ** 2)
+    phi = np.arcsin(lam * s)
+    w2 = omega**2
+    phidot2 = (lam * c / cphi) ** 2 * w2
+    phidd = lam * w2 * _G(theta, lam)
+    # d2/dtheta2 of r cos(theta) + L cos(phi), times omega^2
+    xbdd = w2 * (-r * c - L * lam**2 * ((c**2 - s**2) / cphi + lam**2 * s**2 * c**2 / cphi**3))
+    return phi, cphi, phidot2, phidd, xbdd
+
+
 def G_function(theta, lam):
     """The thesis's ``G(theta) = sin(theta)/cos(phi) - lam^2 cos^2(theta) sin(theta)/cos^3(phi)``.
 
@@ -50,9 +76,7 @@ def G_function(theta, lam):
     lam = float(finite("lam", lam))
     if not 0 < lam < 1:
         raise ValueError(f"lam = r/L must lie in (0, 1), got {lam!r}")
-    s, c = np.sin(theta), np.cos(theta)
-    cphi = np.sqrt(1.0 - (lam * s) ** 2)
-    return s / cphi - lam**2 * c**2 * s / cphi**3
+    return _G(theta, lam)
 
 
 @dataclass(frozen=True)
@@ -142,14 +166,9 @@ class SliderCrank:
         """
         theta = finite("theta", theta)
         omega = finite("omega", omega)
-        s, c = np.sin(theta), np.cos(theta)
-        lam = self.lam
         if approx:
-            return -self.r * omega**2 * (c + lam * np.cos(2 * theta))
-        cphi = np.sqrt(1.0 - (lam * s) ** 2)
-        # d2/dtheta2 of L cos(phi) = L sqrt(1 - lam^2 s^2)
-        d2 = -self.L * lam**2 * ((c**2 - s**2) / cphi + lam**2 * s**2 * c**2 / cphi**3)
-        return omega**2 * (-self.r * c + d2)
+            return -self.r * omega**2 * (np.cos(theta) + self.lam * np.cos(2 * theta))
+        return _rigid_motion(self.r, self.L, theta, omega)[4]
 
     # -- rod points -----------------------------------------------------------------
     def axial_acceleration(self, x, theta, omega):

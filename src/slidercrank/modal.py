@@ -35,6 +35,8 @@ import pandas as pd
 from scipy.integrate import solve_ivp
 
 from ._validate import choice, finite, integer_at_least, nonnegative, positive
+from .kinematics import _G
+from .peaks import _peak_records
 
 __all__ = [
     "speed_parameter", "mechanism_parameter", "max_crank_speed", "crank_speed",
@@ -179,11 +181,8 @@ def modal_forcing(n, theta, r, L):
     theta = finite("theta", theta)
     r, L = _check_rL(r, L)
     lam = r / L
-    s = np.sin(theta)
-    phi = np.arcsin(lam * s)
-    cphi = np.sqrt(1.0 - (lam * s) ** 2)
-    c = np.cos(theta)
-    G = s / cphi - lam**2 * c**2 * s / cphi**3   # = kinematics.G_function, broadcast over lam
+    phi = np.arcsin(lam * np.sin(theta))
+    G = _G(theta, lam)
     odd = (n % 2) == 1
     bracket = np.where(odd, 2.0 * np.sin(theta + phi) - G, G)
     return 2.0 * r / (n * PI) * bracket
@@ -274,25 +273,16 @@ class ModalResponse:
             ``q``, ``delta_L``, ``delta_XB`` (the last two from app. C at the peak).
         """
         records = []
-        th0 = self.theta[0]
-        rev = np.floor((self.theta - th0) / (2 * PI) + 1e-9).astype(int)
-        nrev = int(rev.max()) if self.theta[-1] - th0 >= 2 * PI - 1e-9 else int(rev.max()) + 1
-        rev = np.minimum(rev, max(nrev - 1, 0))
         flat = [np.ravel(a) for a in (self.n, self.S, self.Z, self.eta, self.r, self.L)]
         qf = self.q.reshape(-1, self.theta.size)
-        h = self.theta[1] - self.theta[0]
         for c in range(qf.shape[0]):
             n, S, Z, eta, r, L = (a[c] for a in flat)
-            for k in range(max(nrev, 1)):
-                idx = np.flatnonzero(rev == k)
-                for kind, sign in (("max", 1.0), ("min", -1.0)):
-                    j = idx[np.argmax(sign * qf[c, idx])]
-                    th, qp = _parabolic_peak(qf[c], self.theta, j, h)
-                    records.append(dict(case=c, n=int(n), S=float(S), Z=float(Z), eta=float(eta),
-                                        revolution=k + 1, kind=kind, theta_deg=float(np.degrees(th)),
-                                        q=float(qp),
-                                        delta_L=float(rod_shortening(qp, L, n=int(n))),
-                                        delta_XB=float(piston_error(qp, th, r, L, n=int(n)))))
+            for k, kind, th, qp in _peak_records(self.theta, qf[c]):
+                records.append(dict(case=c, n=int(n), S=float(S), Z=float(Z), eta=float(eta),
+                                    revolution=k, kind=kind, theta_deg=float(np.degrees(th)),
+                                    q=float(qp),
+                                    delta_L=float(rod_shortening(qp, L, n=int(n))),
+                                    delta_XB=float(piston_error(qp, th, r, L, n=int(n)))))
         df = pd.DataFrame.from_records(records)
         return df.sort_values(["case", "theta_deg"], kind="stable").reset_index(drop=True)
 
@@ -308,18 +298,6 @@ class ModalResponse:
             "n": rep(self.n).astype(int), "S": rep(self.S), "Z": rep(self.Z), "eta": rep(self.eta),
             "theta_deg": np.tile(self.theta_deg, m), "q": qf.ravel(), "dq": dqf.ravel(),
         })
-
-
-def _parabolic_peak(q, theta, j, h):
-    """Vertex of the parabola through (j-1, j, j+1); the grid point at the ends."""
-    if j == 0 or j == q.size - 1:
-        return theta[j], q[j]
-    a, b, c = q[j - 1], q[j], q[j + 1]
-    den = a - 2 * b + c
-    if den == 0:
-        return theta[j], b
-    d = 0.5 * (a - c) / den          # offset in steps, |d| <= 1/2 at a true extremum
-    return theta[j] + d * h, b - 0.25 * (a - c) * d
 
 
 # -- derived quantities (app. C) -------------------------------------------------------------------

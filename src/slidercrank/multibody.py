@@ -46,7 +46,8 @@ import pandas as pd
 
 from ._validate import choice, finite, in_range, integer_at_least, positive
 from .cases import THESIS_ROD, NeubauerRod
-from .kinematics import G_function, SliderCrank
+from . import peaks
+from .kinematics import G_function, SliderCrank, _rigid_motion
 
 __all__ = ["physical_data", "rigid_axial_force", "main_peaks", "linear_response", "LinearResult",
            "floquet_multipliers", "default_step_deg", "simulate", "MultibodyResult",
@@ -145,15 +146,9 @@ def rigid_axial_force(x, theta, omega, r, L, M3, M4):
 
 def _axial_force(x, theta, r, L, M3, M4, omega=1.0):
     """Unchecked core of :func:`rigid_axial_force` (broadcasts x against theta)."""
-    lam = r / L
     m3 = M3 / L
     w2 = omega**2
-    s, c = np.sin(theta), np.cos(theta)
-    cphi = np.sqrt(1.0 - (lam * s) ** 2)
-    phi = np.arcsin(lam * s)
-    phid2 = (lam * c / cphi) ** 2 * w2
-    phidd = lam * w2 * G_function(theta, lam)
-    xbdd = w2 * (-r * c - L * lam**2 * ((c**2 - s**2) / cphi + lam**2 * s**2 * c**2 / cphi**3))
+    phi, cphi, phid2, phidd, xbdd = _rigid_motion(r, L, theta, omega)
     # INT_0^L xi beta dxi with beta = -r w^2 sin(theta+phi) + xi phidd
     mom = -r * w2 * np.sin(theta + phi) * L**2 / 2 + phidd * L**3 / 3
     NB = -M4 * xbdd / cphi - np.tan(phi) * m3 * mom / L
@@ -165,54 +160,8 @@ def _axial_force(x, theta, r, L, M3, M4, omega=1.0):
 # --------------------------------------------------------------------------------------------
 # peaks
 # --------------------------------------------------------------------------------------------
-def _parabola(y, theta, j):
-    """Vertex of the parabola through grid points j-1, j, j+1 (the grid point at the ends)."""
-    if j == 0 or j == y.size - 1:
-        return float(theta[j]), float(y[j])
-    a, b, c = y[j - 1], y[j], y[j + 1]
-    den = a - 2 * b + c
-    if den == 0:
-        return float(theta[j]), float(b)
-    d = 0.5 * (a - c) / den
-    h = theta[j + 1] - theta[j]
-    return float(theta[j] + d * h), float(b - 0.25 * (a - c) * d)
-
-
-def main_peaks(theta, y) -> pd.DataFrame:
-    """The main peaks of a response: in each crank revolution its largest positive and largest
-    negative value (the definition of Table 1 and of :meth:`slidercrank.modal.ModalResponse.peaks`),
-    located to sub-step precision by a parabola through the grid extremum and its neighbours.
-
-    Parameters
-    ----------
-    theta : array_like
-        Crank angles (rad), 1-D, increasing, uniform, from 0.
-    y : array_like
-        Response (e.g. midspan deflection, in) on ``theta``.
-
-    Returns
-    -------
-    pandas.DataFrame
-        Columns ``revolution, kind ("max"/"min"), theta_deg, value``, sorted by angle.
-    """
-    theta = finite("theta", theta)
-    y = finite("y", y)
-    if theta.ndim != 1 or theta.shape != y.shape or theta.size < 3:
-        raise ValueError(f"theta and y must be 1-D arrays of the same length >= 3, got shapes "
-                         f"{theta.shape} and {y.shape}")
-    if np.any(np.diff(theta) <= 0):
-        raise ValueError("theta must be strictly increasing")
-    rev = np.floor(theta / (2 * PI) + 1e-9).astype(int)
-    nrev = max(int(np.ceil(theta[-1] / (2 * PI) - 1e-9)), 1)
-    rev = np.minimum(rev, nrev - 1)
-    rec = []
-    for k in range(nrev):
-        idx = np.flatnonzero(rev == k)
-        for kind, sign in (("max", 1.0), ("min", -1.0)):
-            j = idx[np.argmax(sign * y[idx])]
-            th, v = _parabola(y, theta, j)
-            rec.append(dict(revolution=k + 1, kind=kind, theta_deg=float(np.degrees(th)), value=v))
-    return pd.DataFrame.from_records(rec).sort_values("theta_deg").reset_index(drop=True)
+#: Re-exported: the peak definition shared with ``modal`` and ``beam``.
+main_peaks = peaks.main_peaks
 
 
 # --------------------------------------------------------------------------------------------

@@ -22,7 +22,7 @@ from __future__ import annotations
 import numpy as np
 
 from ._validate import finite, nonnegative, positive
-from .kinematics import SliderCrank
+from .kinematics import SliderCrank, _rigid_motion
 
 __all__ = ["pin_reactions", "axial_load_constant", "transverse_load_constant",
            "approximations", "axial_approximation_error", "best_Q"]
@@ -30,15 +30,9 @@ __all__ = ["pin_reactions", "axial_load_constant", "transverse_load_constant",
 
 def _reactions(r, L, theta, omega, M3, M4, P=0.0):
     """Broadcasting core: every argument may be an array."""
-    lam = r / L
-    s, c = np.sin(theta), np.cos(theta)
-    sphi = lam * s
-    cphi = np.sqrt(1.0 - sphi**2)
-    phi = np.arcsin(sphi)
+    phi, cphi, phidot2, phidd, xbdd = _rigid_motion(r, L, theta, omega)  # phidd: thesis (10a')
+    sphi = np.sin(phi)
     w2 = omega**2
-    phidot2 = (lam * omega * c / cphi) ** 2
-    G = s / cphi - lam**2 * c**2 * s / cphi**3
-    phidd = lam * w2 * G                     # thesis convention (10a')
     g1 = -r * w2 * np.cos(theta + phi)       # alpha = g1 + x g2   (3a")
     g2 = -phidot2
     g3 = -r * w2 * np.sin(theta + phi)       # beta = g3 + x g4    (4a")
@@ -46,7 +40,6 @@ def _reactions(r, L, theta, omega, M3, M4, P=0.0):
     Ix = M3 * (g1 + 0.5 * L * g2)
     Iy = M3 * (g3 + 0.5 * L * g4)
     Ry = M3 * (0.5 * g3 + L * g4 / 6.0)
-    xbdd = w2 * (-r * c - L * lam**2 * ((c**2 - s**2) / cphi + lam**2 * s**2 * c**2 / cphi**3))
     Ip = M4 * xbdd
     N = (Iy - Ry - (P - Ip) * sphi) / cphi
     Rx = Ix + N * sphi - (P - Ip) * cphi

@@ -24,6 +24,7 @@ import pandas as pd
 
 from .. import modal, published
 from ..cases import FIG11_S, FIG11_UNSTABLE_S, THESIS_ROD, TABLE1
+from ..peaks import _parabolic_vertex
 from ..scorecard import Row, row_from_published
 
 SECTION = "modal_response"
@@ -92,8 +93,7 @@ def s011_peak() -> dict:
     sel = res.theta_deg <= 720.0 + 1e-9
     q, th = res.q[k, sel], res.theta[sel]
     j = int(np.argmax(np.abs(q)))
-    h = float(th[1] - th[0])
-    thp, qp = modal._parabolic_peak(q, th, j, h)
+    thp, qp = _parabolic_vertex(q, th, j)
     return {"theta_deg": float(np.degrees(thp)), "q": float(qp),
             "delta_XB": float(modal.piston_error(qp, thp, 2.0, 12.0)),
             "max_rev2": float(np.max(np.abs(res.q[k, (res.theta_deg > 360) & sel]))),
