@@ -396,3 +396,29 @@ def test_static_limit_S_bad_input(kwargs, match):
     args.update(kwargs)
     with pytest.raises(ValueError, match=match):
         timoshenko.static_limit_S(**args)
+
+
+# -- the model entry: one RodProblem, the same solution -------------------------------------------
+def test_solve_problem_is_solve_fem():
+    from slidercrank.rod.model import RodProblem
+    p = RodProblem(S=0.2, Z=1.5, r=2.0, L=12.0)
+    a = fem.solve(p, "exact", elements=8, steps_per_rev=180, revolutions=1)
+    b = fem.solve_fem(0.2, 1.5, 2.0, 12.0, "exact", elements=8, steps_per_rev=180, revolutions=1)
+    assert np.array_equal(a.w, b.w) and a.axial == b.axial == "exact"
+    # a different problem gives a different answer (the problem's fields are used)
+    c = fem.solve(p.with_(S=0.3), "exact", elements=8, steps_per_rev=180, revolutions=1)
+    assert np.max(np.abs(c.w - a.w)) > 1e-3 * np.max(np.abs(a.w))
+
+
+@pytest.mark.parametrize("problem, kwargs, match", [
+    ((0.2, 1.5, 2.0, 12.0), {}, "problem must be a RodProblem"),
+    ("eta", {}, "problem.eta must be 0"),
+    ("ok", {"steps": 10}, "options must be options of solve_fem"),
+    ("Z0", {}, "Z must be"),
+])
+def test_solve_problem_bad_input(problem, kwargs, match):
+    from slidercrank.rod.model import RodProblem
+    cases = {"eta": RodProblem(0.2, 1.5, 2.0, 12.0, eta=0.1), "ok": RodProblem(0.2, 1.5, 2.0, 12.0),
+             "Z0": RodProblem(0.2, 0.0, 2.0, 12.0)}
+    with pytest.raises(ValueError, match=match):
+        fem.solve(cases.get(problem, problem) if isinstance(problem, str) else problem, **kwargs)

@@ -49,9 +49,10 @@ from .._validate import choice, finite, integer_at_least, positive, scalar
 from ..mechanism.kinematics import check_crank, SliderCrank
 from . import axial as axial_models
 from . import beam
+from .model import RodProblem
 from .fem_assembly import _KL, _band_index, _free_index, _to_band, check_gyration, fem_matrices
 
-__all__ = ["AXIAL_MODELS", "GALERKIN_EQUATION", "FEMSolution", "solve_fem", "tension"]
+__all__ = ["AXIAL_MODELS", "GALERKIN_EQUATION", "FEMSolution", "solve", "solve_fem", "tension"]
 
 PI = np.pi
 #: The axial-force models, in the order of the chapter.
@@ -358,3 +359,33 @@ def solve_fem(S, Z, r, L, axial="thesis", elements=16, steps_per_rev=720, revolu
                        midspan_rate=vm, midspan_accel=am, S=S, Z=Z, r=r, L=L, axial=axial,
                        elements=E, steps_per_rev=N, revolutions=revolutions,
                        radius_of_gyration=k, richardson=bool(richardson))
+
+
+def solve(problem, axial="thesis", **options):
+    """:func:`solve_fem` for a :class:`~slidercrank.rod.model.RodProblem` (its ``eta`` must be 0:
+    the Newmark solution is undamped).
+
+    Parameters
+    ----------
+    problem : RodProblem
+        The case; ``Z > 0`` (``Z >= r/L`` for the exact pin force).
+    axial : str
+        A name of :data:`slidercrank.rod.axial.NAMES`.
+    **options
+        ``elements``, ``steps_per_rev``, ``revolutions``, ``radius_of_gyration``,
+        ``richardson``, ``dense``, as in :func:`solve_fem`.
+
+    Returns
+    -------
+    FEMSolution
+    """
+    if not isinstance(problem, RodProblem):
+        raise ValueError(f"problem must be a RodProblem, got {type(problem).__name__}")
+    if problem.eta != 0.0:
+        raise ValueError(f"problem.eta must be 0 (the finite-element solution is undamped), "
+                         f"got {problem.eta!r}")
+    unknown = sorted(set(options) - {"elements", "steps_per_rev", "revolutions",
+                                      "radius_of_gyration", "richardson", "dense"})
+    if unknown:
+        raise ValueError(f"options must be options of solve_fem, got {unknown}")
+    return solve_fem(problem.S, problem.Z, problem.r, problem.L, axial, **options)
