@@ -425,3 +425,80 @@ def test_steady_state_peaks_index_validated():
     res = steady_state.periodic_response(0.2, 1.5, 2.0, 12.0, steps=90)
     with pytest.raises(ValueError, match="index"):
         res.peaks(index=float("nan"))
+
+
+# -- result classes validate every field (a real instance, one field replaced) -----------------
+def _rod_results():
+    from slidercrank.rod import beam, linear, mathieu, modal
+    return {
+        "modal": modal.periodic_response(1, 0.2, 1.5, 2.0, 12.0),
+        "beam": beam.solve_beam(0.2, 1.5, 2.0, 12.0, intervals=4, dtheta_deg=5.0, revolutions=1),
+        "linear": linear.linear_response(0.2, 1.5, 2.0, 12.0, modes=1, revolutions=1),
+        "chart": mathieu.stability_chart(np.array([0.2, 0.3]), np.array([1.0, 1.5])),
+    }
+
+
+def _replace(res, **changes):
+    import dataclasses
+    kw = {f.name: getattr(res, f.name) for f in dataclasses.fields(res) if f.init}
+    return type(res)(**{**kw, **changes})
+
+
+@pytest.mark.parametrize("kind, change, match", [
+    ("modal", dict(S=np.array(np.nan)), "S must be finite"),
+    ("modal", dict(n=np.array(True)), "n must hold numbers"),
+    ("modal", dict(static_limit_exceeded=np.array(0.0)), "static_limit_exceeded must be a boolean"),
+    ("modal", dict(spectral_radius=np.array(np.inf)), "spectral_radius must be >= 0 and finite"),
+    ("modal", dict(method="euler"), "method must be one of"),
+    ("modal", dict(periodic=1), "periodic must be True or False"),
+    ("modal", dict(dtheta_deg=float("inf")), "dtheta_deg must be finite"),
+    ("modal", dict(q=np.zeros((2, 3))), r"q must have the shape batch \+ theta"),
+    ("beam", dict(S=float("nan")), "S must be finite"),
+    ("beam", dict(w=True), "w must hold numbers"),
+    ("beam", dict(scheme=None), "scheme must be one of"),
+    ("beam", dict(intervals=4.0), "intervals must be an integer"),
+    ("beam", dict(w=np.zeros((3, 5))), r"w must have the shape \(theta.size, x.size\)"),
+    ("linear", dict(Z=1.0 + 1.0j), "Z must be a real number"),
+    ("linear", dict(centripetal=float("nan")), "centripetal must be True or False"),
+    ("linear", dict(axial_force="tension"), "axial_force must be one of"),
+    ("linear", dict(substeps=True), "substeps must be an integer"),
+    ("chart", dict(eta=float("nan")), "eta must be finite"),
+    ("chart", dict(trace=np.full((2, 2), np.inf)), "trace must be finite"),
+    ("chart", dict(stable=np.zeros((2, 2))), "stable must be a boolean array"),
+    ("chart", dict(method=None), "method must be a string"),
+    ("chart", dict(spectral_radius=np.ones((3, 2))), r"spectral_radius must have the shape \(Z.size, S.size\)"),
+])
+def test_rod_results_validate_every_field(kind, change, match):
+    res = _rod_results()[kind]
+    with pytest.raises(ValueError, match=match):
+        _replace(res, **change)
+
+
+def test_rod_results_rebuild_from_their_fields():
+    """The solvers' own results pass the new checks (the NaN "not computed" markers too)."""
+    from slidercrank.rod import modal
+    for res in _rod_results().values():
+        again = _replace(res)
+        assert type(again) is type(res)
+    rest = modal.solve_mode(1, 0.2, 1.5, 2.0, 12.0)
+    assert np.isnan(rest.spectral_radius) and _replace(rest).periodic is False
+
+
+@pytest.mark.parametrize("kw, match", [
+    (dict(where=float("nan")), "where must be a string"),
+    (dict(remedy=None), "remedy must be a string"),
+    (dict(parameter=1.0 + 1.0j), "parameter must be a string"),
+    (dict(to_parameter="deg"), "to_parameter must be a callable"),
+])
+def test_check_rk4_step_message_parts(kw, match):
+    from slidercrank.numerics.rk4 import check_rk4_step
+    with pytest.raises(ValueError, match=match):
+        check_rk4_step(0.01, np.array([1j, -1j]), **kw)
+
+
+@pytest.mark.parametrize("theta_deg", [np.ones((2, 2)), np.zeros((1, 1, 3))])
+def test_beam_shape_frame_angles_one_dimensional(theta_deg):
+    from slidercrank.rod import beam
+    sol = beam.solve_beam(0.2, 1.5, 2.0, 12.0, intervals=4, dtheta_deg=5.0, revolutions=1)
+    with pytest.raises(ValueError, match="theta_deg must be one angle or a 1-D array"):
+        sol.shape_frame(theta_deg)

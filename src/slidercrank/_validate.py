@@ -8,7 +8,8 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["finite", "positive", "nonnegative", "in_range", "integer_at_least", "choice", "scalar", "crank_rod"]
+__all__ = ["finite", "positive", "nonnegative", "in_range", "integer_at_least", "choice", "scalar", "crank_rod",
+           "broadcast", "flag", "text", "not_boolean"]
 
 
 def _show(value) -> str:
@@ -101,6 +102,67 @@ def choice(name: str, value, options) -> str:
     if not ok:
         shown = _show(value) if isinstance(value, np.ndarray) else repr(value)
         raise ValueError(f"{name} must be one of {sorted(options)!r}, got {shown}")
+    return value
+
+
+def broadcast(**arrays) -> tuple:
+    """The common shape of the named arrays (numpy's broadcasting rules); raise a ValueError
+    naming every parameter and its shape if they do not broadcast together (numpy's own
+    message names no parameter).  Call it as ``broadcast(theta=theta, omega=omega)``.
+
+    Returns
+    -------
+    tuple
+        The broadcast shape (``()`` for scalars).
+    """
+    if not arrays:
+        raise ValueError("broadcast needs at least one named array")
+    try:
+        shapes = [np.shape(a) for a in arrays.values()]
+    except ValueError:                    # a ragged sequence has no shape
+        bad = [k for k, a in arrays.items() if not _has_shape(a)]
+        raise ValueError(f"{', '.join(bad)} must be a regular (non-ragged) array") from None
+    try:
+        return tuple(np.broadcast_shapes(*shapes))
+    except ValueError:
+        shown = ", ".join(f"{k} {s}" for k, s in zip(arrays, shapes))
+        raise ValueError(f"{', '.join(arrays)} must broadcast together, got shapes {shown}") from None
+
+
+def _has_shape(value) -> bool:
+    try:
+        np.shape(value)
+    except ValueError:
+        return False
+    return True
+
+
+def flag(name: str, value) -> bool:
+    """A boolean switch: ``True`` or ``False`` (Python or numpy boolean) as a Python bool.
+    Numbers, strings, arrays and ``None`` are refused: a truthy ``1``, ``"no"`` or ``nan``
+    must not silently select a branch."""
+    if not isinstance(value, (bool, np.bool_)):
+        shown = _show(value) if isinstance(value, np.ndarray) else repr(value)
+        raise ValueError(f"{name} must be True or False, got {shown}")
+    return bool(value)
+
+
+def not_boolean(name: str, value):
+    """Refuse a boolean or an array of booleans where numbers are stored (``True`` would be
+    read as 1.0 by a conversion to float); return ``value`` unchanged otherwise."""
+    if isinstance(value, (bool, np.bool_)):
+        raise ValueError(f"{name} must hold numbers, got the boolean {value!r}")
+    if isinstance(value, np.ndarray) and value.dtype.kind == "b":
+        raise ValueError(f"{name} must hold numbers, got a boolean array")
+    return value
+
+
+def text(name: str, value) -> str:
+    """A string (free text: a label, a description of a method); anything else, ``None``
+    included, is refused."""
+    if not isinstance(value, str):
+        shown = _show(value) if isinstance(value, np.ndarray) else repr(value)
+        raise ValueError(f"{name} must be a string, got {shown}")
     return value
 
 

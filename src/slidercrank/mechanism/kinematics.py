@@ -26,23 +26,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._validate import crank_rod, finite, positive, scalar
+from .._validate import broadcast, crank_rod, finite, flag, positive, scalar
 
 __all__ = ["SliderCrank", "G_function", "check_crank"]
 
 
-def _check_broadcast(**arrays):
-    """Raise a ValueError naming the parameters if their shapes do not broadcast together."""
-    try:
-        np.broadcast_shapes(*(np.shape(a) for a in arrays.values()))
-    except ValueError:
-        shapes = ", ".join(f"{k} {np.shape(a)}" for k, a in arrays.items())
-        raise ValueError(f"{', '.join(arrays)} must broadcast together, got shapes {shapes}") from None
-
-
-def _check_flag(name, value):
-    if not isinstance(value, (bool, np.bool_)):
-        raise ValueError(f"{name} must be True or False, got {value!r}")
+#: The old private name of ``slidercrank._validate.broadcast``, still imported from here by
+#: the reactions, the rod shortening and the axial-force modules.
+_check_broadcast = broadcast
 
 
 def check_crank(r, L):
@@ -161,7 +152,7 @@ class SliderCrank:
         """
         theta = finite("theta", theta)
         omega = finite("omega", omega)
-        _check_broadcast(theta=theta, omega=omega)
+        broadcast(theta=theta, omega=omega)
         return self.lam * omega * np.cos(theta) / _rod_angle(theta, self.lam)[1]
 
     def rod_angular_acceleration(self, theta, omega):
@@ -172,7 +163,7 @@ class SliderCrank:
         """
         theta = finite("theta", theta)
         omega = finite("omega", omega)
-        _check_broadcast(theta=theta, omega=omega)
+        broadcast(theta=theta, omega=omega)
         return self.lam * omega**2 * G_function(theta, self.lam)
 
     # -- piston -------------------------------------------------------------------
@@ -184,7 +175,7 @@ class SliderCrank:
         """
         theta = finite("theta", theta)
         s = np.sin(theta)
-        _check_flag("approx", approx)
+        flag("approx", approx)
         if approx:
             return self.r * np.cos(theta) + self.L * (1.0 - 0.5 * self.lam**2 * s**2)
         return self.r * np.cos(theta) + self.L * _rod_angle(theta, self.lam)[1]
@@ -193,9 +184,9 @@ class SliderCrank:
         """Piston velocity ``dX_B/dt`` (length/s) at constant crank speed."""
         theta = finite("theta", theta)
         omega = finite("omega", omega)
-        _check_broadcast(theta=theta, omega=omega)
+        broadcast(theta=theta, omega=omega)
         s, c = np.sin(theta), np.cos(theta)
-        _check_flag("approx", approx)
+        flag("approx", approx)
         if approx:
             return -self.r * omega * (s + 0.5 * self.lam * np.sin(2 * theta))
         return -self.r * omega * (s + self.lam * s * c / _rod_angle(theta, self.lam)[1])
@@ -207,8 +198,8 @@ class SliderCrank:
         """
         theta = finite("theta", theta)
         omega = finite("omega", omega)
-        _check_broadcast(theta=theta, omega=omega)
-        _check_flag("approx", approx)
+        broadcast(theta=theta, omega=omega)
+        flag("approx", approx)
         if approx:
             return -self.r * omega**2 * (np.cos(theta) + self.lam * np.cos(2 * theta))
         return _rigid_motion(self.r, self.L, theta, omega)[4]
@@ -230,7 +221,7 @@ class SliderCrank:
         """
         x = self._check_x(x)
         theta = finite("theta", theta)
-        _check_broadcast(x=x, theta=theta, omega=finite("omega", omega))
+        broadcast(x=x, theta=theta, omega=finite("omega", omega))
         phi = self.rod_angle(theta)
         phidot = self.rod_angular_velocity(theta, omega)
         return -self.r * omega**2 * np.cos(theta + phi) - x * phidot**2
@@ -243,7 +234,7 @@ class SliderCrank:
         """
         x = self._check_x(x)
         theta = finite("theta", theta)
-        _check_broadcast(x=x, theta=theta, omega=finite("omega", omega))
+        broadcast(x=x, theta=theta, omega=finite("omega", omega))
         phi = self.rod_angle(theta)
         phidd = self.rod_angular_acceleration(theta, omega)
         return -self.r * omega**2 * np.sin(theta + phi) + x * phidd

@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validate import positive, scalar
+from .._validate import positive, scalar, text
 
 __all__ = ["check_rk4_step", "max_stable_step", "RK4_LIMIT", "MARGIN"]
 
@@ -224,6 +224,11 @@ def check_rk4_step(h, lam, parameter="dtheta_deg", to_parameter=np.degrees, wher
     """
     h = float(positive("h", scalar("h", h)))
     lam = _eigenvalues(lam)
+    for name, value in (("parameter", parameter), ("where", where), ("remedy", remedy)):
+        text(name, value)                  # parts of the message: a NaN must not be printed
+    if not callable(to_parameter):
+        raise ValueError(f"to_parameter must be a callable (step -> the caller's units), got "
+                         f"{to_parameter!r}")
     if np.all(step_ok(h, lam)):
         return
     limit = max_stable_step(lam, h_hint=h)

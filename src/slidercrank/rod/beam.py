@@ -46,8 +46,8 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from .._validate import choice, finite, integer_at_least, positive, scalar
-from ..mechanism.kinematics import SliderCrank, _check_broadcast
+from .._validate import broadcast, choice, finite, integer_at_least, not_boolean, positive, scalar
+from ..mechanism.kinematics import SliderCrank
 from ..numerics.peaks import _peak_records
 from . import axial as _axial
 from .fd1963 import (SchemeModes, _fd_coefficients, _neubauer1963,  # noqa: F401  (re-exported)
@@ -128,7 +128,7 @@ def axial_force(x, theta, Z, r, L, equation="20"):
     mech = SliderCrank(r, L)
     x = mech._check_x(x)
     theta = finite("theta", theta)
-    _check_broadcast(x=x, theta=theta)
+    broadcast(x=x, theta=theta)
     if model.exact_pin_force:
         RodProblem(S=1.0, Z=Z, r=mech.r, L=mech.L).require_piston()
     T0, T1, T2 = model._coefficients(theta, Z, mech.r, mech.L)
@@ -181,7 +181,26 @@ class BeamSolution:
     axial_force: str = ""
 
     def __post_init__(self):
+        for k in ("theta", "x", "w"):
+            not_boolean(k, getattr(self, k))  # (a float conversion would read True as 1.0)
         _own_arrays(self, ("theta", "x", "w"), float, finite=("theta", "x", "w"))
+        p = RodProblem(S=self.S, Z=self.Z, r=self.r, L=self.L)
+        for k in ("S", "Z", "r", "L"):
+            object.__setattr__(self, k, getattr(p, k))
+        object.__setattr__(self, "dtheta_deg",
+                           float(positive("dtheta_deg", scalar("dtheta_deg", self.dtheta_deg))))
+        choice("equation", self.equation, EQUATIONS + _axial.NAMES)
+        choice("scheme", self.scheme, SCHEMES)
+        choice("axial_force", self.axial_force, ("",) + _axial.NAMES)
+        integer_at_least("intervals", self.intervals, 1)
+        integer_at_least("modes", self.modes, 0)
+        integer_at_least("revolutions", self.revolutions, 0)
+        if self.x.shape != (self.intervals + 1,):
+            raise ValueError(f"x must hold intervals + 1 = {self.intervals + 1} positions, got shape "
+                             f"{self.x.shape}")
+        if self.w.shape != (self.theta.size, self.x.size):
+            raise ValueError(f"w must have the shape (theta.size, x.size) = "
+                             f"{(self.theta.size, self.x.size)}, got {self.w.shape}")
 
     @property
     def theta_deg(self) -> np.ndarray:
@@ -222,6 +241,9 @@ class BeamSolution:
         """The deflection along the rod at the grid angles nearest to ``theta_deg``: columns
         ``theta_deg, x, w``."""
         want = np.atleast_1d(finite("theta_deg", theta_deg))
+        if want.ndim != 1:
+            raise ValueError(f"theta_deg must be one angle or a 1-D array of angles, got shape "
+                             f"{want.shape}")
         lo, hi = float(self.theta_deg[0]), float(self.theta_deg[-1])
         if want.size == 0:
             raise ValueError("theta_deg must hold at least one angle, got an empty array")

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from .._validate import in_range, positive, scalar
+from .._validate import choice, flag, in_range, integer_at_least, not_boolean, positive, scalar
 from ..floquet import core as floquet
 from ..numerics.peaks import main_peaks
 from . import axial as _axial
@@ -80,7 +80,25 @@ class LinearResult:
     substeps: int = 1
 
     def __post_init__(self):
+        for k in ("theta", "q", "midspan"):
+            not_boolean(k, getattr(self, k))  # (a float conversion would read True as 1.0)
         _own_arrays(self, ("theta", "q", "midspan"), float, finite=("theta", "q", "midspan"))
+        p = RodProblem(S=self.S, Z=self.Z, r=self.r, L=self.L)
+        for k in ("S", "Z", "r", "L"):
+            object.__setattr__(self, k, getattr(p, k))
+        choice("axial_force", self.axial_force, _axial.NAMES)
+        integer_at_least("modes", self.modes, 1)
+        integer_at_least("substeps", self.substeps, 1)
+        flag("centripetal", self.centripetal)
+        d = self.dtheta_deg
+        if not (isinstance(d, float) and np.isnan(d)):       # NaN: not recorded
+            object.__setattr__(self, "dtheta_deg", float(positive("dtheta_deg", scalar("dtheta_deg", d))))
+        if self.q.shape != (self.modes, self.theta.size):
+            raise ValueError(f"q must have the shape (modes, theta.size) = {(self.modes, self.theta.size)}, "
+                             f"got {self.q.shape}")
+        if self.midspan.shape != self.theta.shape:
+            raise ValueError(f"midspan must have the shape of theta {self.theta.shape}, got "
+                             f"{self.midspan.shape}")
 
     @property
     def theta_deg(self) -> np.ndarray:
@@ -144,8 +162,7 @@ def _options(axial_force, modes, centripetal, dtheta_deg):
     if isinstance(modes, (bool, np.bool_)) or not isinstance(modes, (int, np.integer)):
         raise ValueError(f"modes must be an integer >= 1, got {modes!r}")
     m = mode_numbers(modes).size
-    if not isinstance(centripetal, (bool, np.bool_)):
-        raise ValueError(f"centripetal must be True or False, got {centripetal!r}")
+    centripetal = flag("centripetal", centripetal)
     dtheta_deg = float(in_range("dtheta_deg", scalar("dtheta_deg", dtheta_deg), lo=0.0, hi=5.0, lo_open=True))
     return model, m, bool(centripetal), dtheta_deg
 

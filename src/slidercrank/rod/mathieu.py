@@ -28,7 +28,8 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from .._validate import choice, finite, integer_at_least, nonnegative, positive, scalar
+from .._validate import (choice, finite, integer_at_least, nonnegative, not_boolean, positive, scalar,
+                         text)
 from ..floquet import core as floquet
 from .galerkin import _bending, _damping_diag, _modal_stiffness, _uniform
 from .model import _own_arrays
@@ -277,7 +278,26 @@ class StabilityChart:
     method: str
 
     def __post_init__(self):
+        for k in ("S", "Z", "trace", "spectral_radius"):
+            not_boolean(k, getattr(self, k))
+        stable = self.stable
+        if not isinstance(stable, np.ndarray) or stable.dtype.kind != "b":
+            raise ValueError(f"stable must be a boolean array, got {type(stable).__name__} "
+                             f"{getattr(stable, 'dtype', '')}")
         _own_arrays(self, ("S", "Z", "trace", "spectral_radius", "stable"), finite=("S", "Z"))
+        S, Z = _grid_1d("S", self.S), _grid_1d("Z", self.Z)
+        positive("S", S)
+        nonnegative("Z", Z)
+        for k in ("trace", "spectral_radius"):
+            finite(k, getattr(self, k))
+        nonnegative("spectral_radius", self.spectral_radius)
+        for k in ("trace", "spectral_radius", "stable"):
+            if getattr(self, k).shape != (Z.size, S.size):
+                raise ValueError(f"{k} must have the shape (Z.size, S.size) = {(Z.size, S.size)}, "
+                                 f"got {getattr(self, k).shape}")
+        object.__setattr__(self, "n", integer_at_least("n", self.n, 0))
+        object.__setattr__(self, "eta", float(nonnegative("eta", scalar("eta", self.eta))))
+        text("method", self.method)
 
     @property
     def static_safe(self) -> np.ndarray:

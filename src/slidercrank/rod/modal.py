@@ -41,9 +41,10 @@ import numpy as np
 import pandas as pd
 from scipy.integrate import solve_ivp
 
-from .._validate import choice, finite, integer_at_least, nonnegative, positive, scalar
+from .._validate import (broadcast, choice, crank_rod, finite, flag, integer_at_least, nonnegative,
+                         not_boolean, positive, scalar)
 from ..floquet import core as floquet
-from ..mechanism.kinematics import _check_broadcast, check_crank
+from ..mechanism.kinematics import check_crank
 from ..numerics.peaks import _peak_records
 from ..numerics.rk4 import (MARGIN, SAFE_RADIUS, _mv, affine_prefix_scan, check_rk4_step,
                             rk4_step_maps, step_ok)
@@ -81,7 +82,7 @@ def modal_stiffness(n, theta, S, Z):
     n = _check_n(n)
     theta = finite("theta", theta)
     S, Z = positive("S", S), nonnegative("Z", Z)
-    _check_broadcast(n=n, theta=theta, S=S, Z=Z)
+    broadcast(n=n, theta=theta, S=S, Z=Z)
     return modal_diagonal(n, S, _axial._K_cos(theta, Z))
 
 
@@ -155,9 +156,45 @@ class ModalResponse:
     axial_force: str = "thesis"
 
     def __post_init__(self):
+        for k in ("n", "S", "Z", "eta", "r", "L", "theta", "q", "dq", "spectral_radius"):
+            not_boolean(k, getattr(self, k))
+        if not (isinstance(self.static_limit_exceeded, (bool, np.bool_)) or (
+                isinstance(self.static_limit_exceeded, np.ndarray)
+                and self.static_limit_exceeded.dtype.kind == "b")):
+            raise ValueError("static_limit_exceeded must be a boolean array, got "
+                             f"{self.static_limit_exceeded!r}")
         _own_arrays(self, ("n", "S", "Z", "eta", "r", "L", "theta", "q", "dq",
                            "static_limit_exceeded", "spectral_radius"),
                     finite=("theta", "q", "dq"))
+        for k in ("n", "S", "Z", "eta", "r", "L"):
+            finite(k, getattr(self, k))
+        positive("S", self.S)
+        nonnegative("Z", self.Z)
+        nonnegative("eta", self.eta)
+        crank_rod(self.r, self.L)
+        if np.any(self.n < 1) or np.any(self.n != np.round(self.n)):
+            raise ValueError(f"n must hold integers >= 1 (mode numbers), got {self.n.ravel()[0]!r}")
+        rho = self.spectral_radius                    # NaN: not computed
+        if np.any(np.isinf(rho)) or np.any(rho < 0):
+            raise ValueError(f"spectral_radius must be >= 0 and finite (NaN: not computed), got "
+                             f"{rho.ravel()[0]!r}")
+        shape = self.S.shape
+        for k in ("n", "Z", "eta", "r", "L", "static_limit_exceeded"):
+            if getattr(self, k).shape != shape:
+                raise ValueError(f"{k} must have the batch shape {shape} of S, got {getattr(self, k).shape}")
+        for k in ("q", "dq"):
+            if getattr(self, k).shape != shape + self.theta.shape:
+                raise ValueError(f"{k} must have the shape batch + theta = {shape + self.theta.shape}, "
+                                 f"got {getattr(self, k).shape}")
+        broadcast(spectral_radius=self.spectral_radius, S=self.S)
+        choice("method", self.method, ("rk4", "dop853"))
+        choice("damping", self.damping, ("varying", "mean"))
+        choice("axial_force", self.axial_force, _axial.NAMES)
+        flag("periodic", self.periodic)
+        integer_at_least("revolutions", self.revolutions, 0)
+        d = self.dtheta_deg
+        if not (isinstance(d, float) and np.isnan(d)):       # NaN: not recorded
+            object.__setattr__(self, "dtheta_deg", float(positive("dtheta_deg", scalar("dtheta_deg", d))))
 
     @property
     def shape(self) -> tuple:
