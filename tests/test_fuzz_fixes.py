@@ -179,7 +179,7 @@ def test_first_harmonic_rf_vector(method, rf):
                                       (np.zeros(4), np.zeros(3))])
 def test_fem_tension_shapes(x, theta):
     from slidercrank.rod.fem import tension
-    with pytest.raises(ValueError, match="x and theta must broadcast together"):
+    with pytest.raises(ValueError, match="x(,| and) theta must broadcast together"):
         tension(x, theta, 1.5, 2.0, 12.0)
 
 
@@ -502,3 +502,24 @@ def test_beam_shape_frame_angles_one_dimensional(theta_deg):
     sol = beam.solve_beam(0.2, 1.5, 2.0, 12.0, intervals=4, dtheta_deg=5.0, revolutions=1)
     with pytest.raises(ValueError, match="theta_deg must be one angle or a 1-D array"):
         sol.shape_frame(theta_deg)
+
+
+# -- shapes that do not broadcast: a ValueError naming the parameters, not numpy's message --------
+@pytest.mark.parametrize("call, match", [
+    (lambda m, md: m.monodromy(np.array([0.2, 0.3]), np.array([1.0, 1.5, 2.0])),
+     r"S, Z must broadcast together, got shapes S \(2,\), Z \(3,\)"),
+    (lambda m, md: m.monodromy(np.array([0.2, 0.3]), 1.5, eta=np.array([0.0, 0.1, 0.2])),
+     r"S, Z, eta must broadcast together.*eta \(3,\)"),
+    (lambda m, md: m.mathieu_parameters(np.array([0.2, 0.3]), np.array([1.0, 1.5, 2.0])),
+     "S, Z must broadcast together"),
+    (lambda m, md: md.solve_mode(1, np.array([0.2, 0.3]), np.array([1.0, 1.5, 2.0]), 2.0, 12.0),
+     r"n, S, Z, r, L, eta must broadcast together.*S \(2,\), Z \(3,\)"),
+    (lambda m, md: md.periodic_response(1, 0.2, 1.5, np.array([1.0, 2.0]), np.array([6.0, 8.0, 12.0])),
+     r"must broadcast together.*r \(2,\), L \(3,\)"),
+    (lambda m, md: md.modal_forcing(np.array([1, 2, 3]), np.zeros(4), 2.0, 12.0),
+     r"n, theta, r, L must broadcast together.*n \(3,\), theta \(4,\)"),
+])
+def test_rod_shapes_named(call, match):
+    from slidercrank.rod import mathieu, modal
+    with pytest.raises(ValueError, match=match):
+        call(mathieu, modal)

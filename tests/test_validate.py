@@ -90,3 +90,12 @@ def test_kinematics_shapes_named(method):
     m = SliderCrank(2.0, 12.0)
     with pytest.raises(ValueError, match=r"theta, omega must broadcast together"):
         getattr(m, method)(np.zeros(3), np.ones(4))
+
+
+@pytest.mark.parametrize("r, L", [(np.array([1.0, 2.0]), np.array([6.0, 8.0, 12.0])),
+                                  (np.ones((2, 3)), np.full(2, 6.0)),
+                                  (np.ones(4), np.full((3, 1, 5), 6.0))])
+def test_crank_rod_shapes_named(r, L):
+    from slidercrank._validate import crank_rod
+    with pytest.raises(ValueError, match=r"r, L must broadcast together, got shapes r \("):
+        crank_rod(r, L)

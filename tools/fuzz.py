@@ -25,12 +25,15 @@ The summary line counts cases by outcome; exit status 1 if any case is not good.
 """
 from __future__ import annotations
 
+import contextlib
 import importlib
+import io
 import inspect
 import json
 import math
 import signal
 import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -195,15 +198,16 @@ def _curve_bases(g):
         g["__overrides__"][name] = {"theta": th, "y": y}
     g["__overrides__"]["check_rk4_step"] = {"h": 0.01, "lam": np.array([1j, -1j])}
 
-    def mathieu(t):
-        return np.array([[0.0, 1.0], [-(1.0 + 0.2 * np.cos(t)), 0.0]])
+    def mathieu(t):                        # the 2 x 2 entries; t may be a batch array
+        return 0.0, 1.0, -(1.0 + 0.2 * np.cos(t)), 0.0
 
     ts = np.linspace(0.0, 2.0 * np.pi, 2 * 64 + 1)
     c, sn = np.cos(0.7), np.sin(0.7)
     M = np.array([[c, sn], [-sn, c]]) * 0.9
     g["__overrides__"].update(
         monodromy={"A": mathieu, "steps": 16},
-        monodromy_rk4={"A": np.stack([mathieu(t) for t in ts]), "h": ts[2] - ts[0]},
+        monodromy_rk4={"A": np.stack([np.reshape(mathieu(t), (2, 2)) for t in ts]),
+                       "h": ts[2] - ts[0]},
         reversible_monodromy={"Phi_half": np.array([[c, sn], [-sn, c]])},
         multipliers={"M": M}, spectral_radius={"M": M},
         periodic_state={"M": M, "p": np.array([1.0, 0.0])})
@@ -239,9 +243,44 @@ def _reproduction_bases(g):
     o["row_from_published"] = {"entry": entry, "computed": entry.value, "tolerance": 1.0}
 
 
+def _presentation_bases(g):
+    """A figure with one axes (Agg backend), a small frame, glue keys and a throw-away folder
+    for the files that ``save_csv`` and ``cached`` write."""
+    import atexit
+    import shutil
+    import tempfile
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import pandas as pd
+    from matplotlib.figure import Figure
+    fig = Figure()
+    ax = fig.add_subplot()
+    ax.plot([1.0, 2.0, 3.0], [1.0, 10.0, 100.0])
+    ax.set_yscale("log")
+    folder = tempfile.mkdtemp(prefix="fuzz-")
+    atexit.register(shutil.rmtree, folder, True)
+    frame = pd.DataFrame({"theta_deg": [0.0, 90.0], "value": [1.0, -1.0]})
+    o = g["__overrides__"]
+    o["glue_number"] = {"name": "fuzz_number", "value": 1.5}
+    o["glue_text"] = {"name": "fuzz_text", "text": "a text"}
+    o["glue_figure"] = {"name": "fuzz_figure", "fig": fig}
+    o["save_csv"] = {"frame": frame, "name": "fuzz", "folder": folder}
+    o["cached"] = {"fn": _cached_function, "name": "fuzz", "folder": folder}
+    for name in ("deg_axis", "tidy_log_axis"):
+        o[name] = {"ax": ax}
+    o["reference_line"] = {"ax": ax, "value": 2.0, "label": "reference"}
+    o["table"] = {"frame": frame}
+    o["badge"] = {"value": "reproduced"}
+
+
+def _cached_function():
+    return 1.0
+
+
 _EXTRA = [("a symmetry-breaking point", _bifurcation_bases), ("basins' attractor", _basins_base),
           ("curves and Floquet inputs", _curve_bases), ("result instances", _result_instances),
-          ("reproduction records", _reproduction_bases)]
+          ("reproduction records", _reproduction_bases), ("figures and frames", _presentation_bases)]
 
 
 def _line_residual(z, p):
@@ -259,9 +298,14 @@ FREE_TEXT_IN = {"StabilityChart": {"method"}, "check_rk4_step": {"where", "remed
                 "Claim": {"claim", "source", "section", "reason"},
                 "Published": {"key", "unit", "source", "description"},
                 "Row": {"item", "source", "unit", "note", "section"},
-                "row_from_published": {"item", "note", "section"}}
+                "row_from_published": {"item", "note", "section"},
+                # file and glue names, paths, captions (``folder`` too: any string is a path,
+                # so it is not tried: it would create a folder of that name)
+                "save_csv": {"name", "folder"}, "cached": {"name", "folder"},
+                "glue_number": {"name"}, "glue_text": {"name", "text"}, "glue_figure": {"name"},
+                "table": {"caption", "summary"}, "badge": {"value"}}
 #: Optional flags (default None: decided from the data) by function: a boolean is admissible.
-FLAGS_IN = {"locate": {"symmetric"}}
+FLAGS_IN = {"locate": {"symmetric"}, "badge": {"value"}}
 #: Parameters (by function) for which NaN is the documented "not computed" value.
 NAN_OK = {"ModalResponse": {"spectral_radius", "dtheta_deg"}, "LinearResult": {"dtheta_deg"}}
 #: Callables not fuzzed, with the reason (printed with the skip).
@@ -397,12 +441,15 @@ def run(prefix="slidercrank", timeout=10.0):
         by_design = None     # fields that are NaN for the admissible call too (e.g. "not computed")
         for param, label, bad in trials:
             kwargs = dict(base, **{param: bad})
+            t0 = time.perf_counter()
             signal.setitimer(signal.ITIMER_REAL, timeout)
             try:
-                res = obj(**kwargs)
+                with contextlib.redirect_stdout(io.StringIO()):      # glue's display() output
+                    res = obj(**kwargs)
                 paths = _nonfinite_paths(res)
                 if paths and by_design is None:
-                    by_design = _nonfinite_paths(obj(**base))
+                    with contextlib.redirect_stdout(io.StringIO()):
+                        by_design = _nonfinite_paths(obj(**base))
                 outcome = "nonfinite" if paths - (by_design or set()) else (
                     "broadcast" if label == "2-D array" else "accepted")
                 msg = ""
@@ -416,7 +463,8 @@ def run(prefix="slidercrank", timeout=10.0):
                 outcome, msg = "other", f"{type(err).__name__}: {str(err)[:200]}"
             finally:
                 signal.setitimer(signal.ITIMER_REAL, 0)
-            results.append(dict(function=qual, param=param, value=label, outcome=outcome, message=msg))
+            results.append(dict(function=qual, param=param, value=label, outcome=outcome, message=msg,
+                                seconds=round(time.perf_counter() - t0, 4)))
     return results
 
 

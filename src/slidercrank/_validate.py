@@ -171,6 +171,7 @@ def crank_rod(r, L):
     the mechanism locks); broadcasts over arrays; returns both as float arrays.  The one place
     this rule is written (``mechanism.kinematics.check_crank`` is its public face)."""
     r, L = positive("r", r), positive("L", L)
+    broadcast(r=r, L=L)
     if np.any(r >= L):
         rb, Lb = np.broadcast_arrays(r, L)
         i = int(np.argmax(rb >= Lb)) if rb.ndim else 0

@@ -28,8 +28,8 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from .._validate import (choice, finite, integer_at_least, nonnegative, not_boolean, positive, scalar,
-                         text)
+from .._validate import (broadcast, choice, finite, integer_at_least, nonnegative, not_boolean,
+                         positive, scalar, text)
 from ..floquet import core as floquet
 from .galerkin import _bending, _damping_diag, _modal_stiffness, _uniform
 from .model import _own_arrays
@@ -52,6 +52,7 @@ def _n(n):
 def _SZ(S, Z):
     S = positive("S", S)
     Z = nonnegative("Z", Z)
+    broadcast(S=S, Z=Z)
     return np.broadcast_arrays(S, Z)
 
 
@@ -214,6 +215,7 @@ def monodromy(S, Z, n=1, eta=0.0, damping="thesis", steps=STEPS):
     """
     S, Z = _SZ(S, Z)
     eta = nonnegative("eta", eta)
+    broadcast(S=S, Z=Z, eta=eta)
     S, Z, eta = np.broadcast_arrays(S, Z, eta)
     n = _n(n)
     damping = choice("damping", damping, DAMPING)

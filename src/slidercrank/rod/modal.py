@@ -108,6 +108,7 @@ def modal_forcing(n, theta, r, L):
     n = _check_n(n)
     theta = finite("theta", theta)
     r, L = check_crank(r, L)
+    broadcast(n=n, theta=theta, r=r, L=L)
     return _forcing(n, theta, r, L)
 
 
@@ -427,6 +428,7 @@ def _cases(n, S, Z, r, L, eta, axial_force="thesis"):
     Z = nonnegative("Z", Z)
     r, L = check_crank(r, L)
     eta = nonnegative("eta", eta)
+    broadcast(n=n, S=S, Z=Z, r=r, L=L, eta=eta)
     n, S, Z, r, L, eta = np.broadcast_arrays(n, S, Z, r, L, eta)
     if model.exact_pin_force and np.any(Z < r / L - 1e-12):
         i = int(np.argmax(Z < r / L - 1e-12))
