@@ -35,6 +35,46 @@ def test_fixed_step_flow_matches_adaptive_dop853(rf):
     assert np.max(np.abs(traj[-1, :4] - _scipy_flow(y0, w, 500.0))) < 1e-9
 
 
+def _reference_flow(y0, w, F0, n, m):
+    """The tableau applied row by row to ``core`` (f, J, f_w, f_F0 at ``tau``), in NumPy: what
+    the unrolled kernel must reproduce to rounding."""
+    k, p, buf = _flow.kernels(), _flow.params(M), np.zeros(28)
+    A, B, C = _flow._A, _flow._B, _flow._C
+
+    def deriv(tau, Y):
+        k.core(Y[0], Y[1], Y[2], Y[3], tau, w, F0, p, buf)
+        J, fw, fF = buf[4:20].reshape(4, 4), buf[20:24], buf[24:28]
+        S = J @ Y[4:].reshape(4, 6)
+        S[:, 4] += fw
+        S[:, 5] += fF
+        return np.concatenate((buf[:4], S.ravel()))
+
+    Y = np.concatenate((y0, np.column_stack((np.eye(4), np.zeros((4, 2)))).ravel()))
+    h = 2 * np.pi / n
+    for j in range(m):
+        K = np.zeros((12, 28))
+        for s in range(12):
+            K[s] = deriv(j * h + C[s] * h, Y + h * (A[s, :s] @ K[:s]))
+        Y = Y + h * (B @ K)
+    return Y
+
+
+@pytest.mark.parametrize("rf, F0", [(0.5, 10.0), (3.4, 500.0)])
+def test_unrolled_kernel_equals_the_reference_loop(rf, F0):
+    # state and all 24 sensitivities, over one period and over a half period
+    y0 = np.array([0.02, 0.8, -0.01, 0.4])
+    w = rf * W1
+    n = _flow.steps_for(M, w)
+    traj = _flow.flow(M, y0, w, F0, n)
+    for m in (n // 2, n):
+        ref = _reference_flow(y0, w, F0, n, m)
+        assert np.max(np.abs(traj[m] - ref) / np.maximum(np.abs(ref), 1.0)) < 1e-12
+    # the state-only kernel agrees with the state part
+    out = np.empty((1, 2, 4))
+    _flow.kernels().states(y0[None], w, F0, _flow.params(M), n, 1, out)
+    assert np.max(np.abs(out[0, 1] - traj[-1, :4])) < 1e-13 * max(1.0, np.abs(traj[-1, :4]).max())
+
+
 def test_monodromy_matches_finite_differences(orbit):
     n, eps = orbit.n_steps, 1e-6
     fd = np.empty((4, 4))

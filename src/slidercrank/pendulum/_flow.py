@@ -12,6 +12,15 @@ fixed step, ``n`` steps per period (even, so that ``tau = pi`` is a grid point).
 makes the flow a smooth function of ``(y0, w, F0)``: Newton and finite differences of the
 monodromy see no step-size control noise.  :func:`steps_for` chooses ``n`` from the fastest
 linear mode; tests check the flow against scipy's adaptive DOP853 at rtol 1e-12.
+
+Cost.  The time goes into the stepping loop (12 stages a step, 28 components with the
+sensitivities), so the stages are printed unrolled with the tableau's nonzero coefficients
+(50 of the 66) as literals, the right-hand side takes the parameters as scalars and returns its
+14 nonzero Jacobian/sensitivity entries as a tuple (rows 1 and 2 of the variational equations are
+copies, ``x' = u``, ``phi' = v``), ``sin 2 phi`` and ``cos 2 phi`` come from ``sin phi, cos phi``,
+and ``sin tau`` at a stage from the step's ``sin, cos`` by the addition theorem.  The flow equals
+the straightforward loop (``core`` and ``A``, ``B`` applied row by row) to rounding; it is about
+2.5 times faster with the sensitivities and 3 times faster for the state alone.
 """
 from __future__ import annotations
 
@@ -68,82 +77,136 @@ def _function(name, exprs):
     return "\n".join(lines)
 
 
+def _fast_function(name, exprs):
+    """Straight-line source of ``name(x, phi, u, v, s_tau, w, F_0, M_p, ..., d_pin)`` returning
+    the tuple ``exprs``: scalar arguments (no array loads), ``sin 2 phi = 2 sin phi cos phi``
+    and ``cos 2 phi = cos^2 phi - sin^2 phi`` (two transcendental calls per evaluation), so
+    that, inlined into the stage loop, the subexpressions of the parameters alone are
+    loop-invariant."""
+    S, Cc, ST = sp.symbols("s_phi c_phi s_tau")
+    x, ph, u, v, tau = sp.symbols("x phi u v tau", real=True)
+    rep2 = {sp.sin(2 * ph): 2 * sp.sin(ph) * sp.cos(ph),
+            sp.cos(2 * ph): sp.cos(ph)**2 - sp.sin(ph)**2}
+    exprs = [e.subs(rep2).subs({sp.sin(ph): S, sp.cos(ph): Cc, sp.sin(tau): ST}) for e in exprs]
+    repl, red = sp.cse(exprs, symbols=sp.numbered_symbols("c"))
+    lines = [f"def {name}(x, phi, u, v, s_tau, w, F_0, M_p, M_c, l, K, C, g, d_pin):",
+             "    s_phi = math.sin(phi)", "    c_phi = math.cos(phi)"]
+    lines += [f"    {s} = {sp.pycode(e)}" for s, e in repl]
+    lines += ["    return (" + ", ".join(sp.pycode(e) for e in red) + ",)"]
+    return "\n".join(lines)
+
+
+def _stage_code(var):
+    """Source of ``_step_var`` (state and sensitivities) or ``_step_state`` (state only): one
+    fixed step of the 8th-order tableau, its 12 stages unrolled with the tableau's nonzero
+    coefficients as literals (``K`` the stage derivatives, ``T`` the stage state, ``Y`` the
+    state, updated in place; ``st, ct`` the sine and cosine of the step's start time, ``CS, SN``
+    those of the stage offsets, so that ``sin tau`` at a stage is one multiply-add)."""
+    m, call = (NVAR, "_dvar") if var else (4, "_dstate")
+    lines = [f"def {'_step_var' if var else '_step_state'}(Y, K, T, h, st, ct, CS, SN, w, F0, "
+             "M_p, M_c, l, Kk, Cd, g, d_pin):"]
+    for s in range(12):
+        terms = [f"{float(_A[s, r])!r} * K[{r}, q]" for r in range(s) if _A[s, r] != 0.0]
+        src = "Y"
+        if terms:
+            lines += [f"    for q in range({m}):",
+                      f"        T[q] = Y[q] + h * ({' + '.join(terms)})"]
+            src = "T"
+        lines.append(f"    {call}({src}, st * CS[{s}] + ct * SN[{s}], w, F0, M_p, M_c, l, Kk, Cd, "
+                     f"g, d_pin, K[{s}])")
+    terms = [f"{float(_B[s])!r} * K[{s}, q]" for s in range(12) if _B[s] != 0.0]
+    lines += [f"    for q in range({m}):", f"        Y[q] += h * ({' + '.join(terms)})"]
+    return "\n".join(lines)
+
+
 @functools.lru_cache(maxsize=None)
 def _source():
-    """Straight-line Python source of ``core`` (f, J, f_w, f_F0 into ``out[0:28]``) and
-    ``core_f`` (f only)."""
+    """Straight-line Python source of ``core`` (f, J, f_w, f_F0 into ``out[0:28]``),
+    ``core_f`` (f only) and of their fast scalar forms ``_rvar`` (the 14 nonzero entries of
+    rows 3 and 4 of f, J, f_w, f_F0; rows 1 and 2 are ``x' = u``, ``phi' = v``) and ``_rstate``
+    (f rows 3 and 4)."""
     _, f, J, fw, fF = _symbolic()
+    rows = [f[2], f[3]] + list(J[2, :]) + list(J[3, :]) + [fw[2], fw[3], fF[2], fF[3]]
     return (_function("core", list(f) + list(J) + list(fw) + list(fF))
-            + "\n\n\n@numba.njit(cache=True)\n" + _function("core_f", list(f)))
+            + "\n\n\n@numba.njit(cache=True)\n" + _function("core_f", list(f))
+            + "\n\n\n@numba.njit(cache=True)\n" + _fast_function("_rvar", rows)
+            + "\n\n\n@numba.njit(cache=True)\n" + _fast_function("_rstate", [f[2], f[3]])
+            + "\n\n\n@numba.njit(cache=True)\n" + _stage_code(True)
+            + "\n\n\n@numba.njit(cache=True)\n" + _stage_code(False) + "\n")
 
 
 _KERNELS = r"""
 
 @numba.njit(cache=True)
-def _deriv(tau, Y, w, F0, p, buf, var, out):
-    if var:
-        core(Y[0], Y[1], Y[2], Y[3], tau, w, F0, p, buf)
-    else:
-        core_f(Y[0], Y[1], Y[2], Y[3], tau, w, F0, p, buf)
-    for i in range(4):
-        out[i] = buf[i]
-    if var:
-        for i in range(4):
-            for j in range(6):
-                s = 0.0
-                for k in range(4):
-                    s += buf[4 + 4 * i + k] * Y[4 + 6 * k + j]
-                if j == 4:
-                    s += buf[20 + i]
-                elif j == 5:
-                    s += buf[24 + i]
-                out[4 + 6 * i + j] = s
+def _dvar(T, s_tau, w, F0, M_p, M_c, l, Kk, Cd, g, d_pin, out):
+    (f2, f3, j20, j21, j22, j23, j30, j31, j32, j33, fw2, fw3, fF2, fF3) = _rvar(
+        T[0], T[1], T[2], T[3], s_tau, w, F0, M_p, M_c, l, Kk, Cd, g, d_pin)
+    out[0] = T[2]
+    out[1] = T[3]
+    out[2] = f2
+    out[3] = f3
+    for j in range(6):
+        out[4 + j] = T[16 + j]
+        out[10 + j] = T[22 + j]
+        out[16 + j] = j20 * T[4 + j] + j21 * T[10 + j] + j22 * T[16 + j] + j23 * T[22 + j]
+        out[22 + j] = j30 * T[4 + j] + j31 * T[10 + j] + j32 * T[16 + j] + j33 * T[22 + j]
+    out[20] += fw2
+    out[21] += fF2
+    out[26] += fw3
+    out[27] += fF3
 
 
 @numba.njit(cache=True)
-def _step(tau, Y, h, w, F0, p, var, K, buf, tmp, m):
+def _dstate(T, s_tau, w, F0, M_p, M_c, l, Kk, Cd, g, d_pin, out):
+    f2, f3 = _rstate(T[0], T[1], T[2], T[3], s_tau, w, F0, M_p, M_c, l, Kk, Cd, g, d_pin)
+    out[0] = T[2]
+    out[1] = T[3]
+    out[2] = f2
+    out[3] = f3
+
+
+@numba.njit(cache=True)
+def _nodes(h):
+    CS = np.empty(12)
+    SN = np.empty(12)
     for s in range(12):
-        for q in range(m):
-            acc = Y[q]
-            for r in range(s):
-                acc += h * A[s, r] * K[r, q]
-            tmp[q] = acc
-        _deriv(tau + Cn[s] * h, tmp, w, F0, p, buf, var, K[s])
-    for q in range(m):
-        acc = 0.0
-        for s in range(12):
-            acc += B[s] * K[s, q]
-        Y[q] += h * acc
+        CS[s] = math.cos(Cn[s] * h)
+        SN[s] = math.sin(Cn[s] * h)
+    return CS, SN
 
 
 @numba.njit(cache=True)
 def flow(y0, w, F0, p, n, m, traj):
+    M_p, M_c, l, Kk, Cd, g, d_pin = p[0], p[1], p[2], p[3], p[4], p[5], p[6]
     Y = np.zeros(NVAR)
     Y[:4] = y0
     for i in range(4):
         Y[4 + 6 * i + i] = 1.0
     K = np.zeros((12, NVAR))
-    buf = np.zeros(28)
-    tmp = np.zeros(NVAR)
+    T = np.zeros(NVAR)
     h = 2.0 * np.pi / n
+    CS, SN = _nodes(h)
     traj[0] = Y
     for k in range(m):
-        _step(k * h, Y, h, w, F0, p, True, K, buf, tmp, NVAR)
+        _step_var(Y, K, T, h, math.sin(k * h), math.cos(k * h), CS, SN, w, F0, M_p, M_c, l,
+                  Kk, Cd, g, d_pin)
         traj[k + 1] = Y
 
 
 @numba.njit(cache=True)
 def states(Y0, w, F0, p, n, periods, out):
+    M_p, M_c, l, Kk, Cd, g, d_pin = p[0], p[1], p[2], p[3], p[4], p[5], p[6]
     K = np.zeros((12, 4))
-    buf = np.zeros(28)
-    tmp = np.zeros(4)
+    T = np.zeros(4)
     h = 2.0 * np.pi / n
+    CS, SN = _nodes(h)
     for i in range(Y0.shape[0]):
         Y = Y0[i].copy()
         out[i, 0] = Y
         for per in range(periods):
             for k in range(n):
-                _step(k * h, Y, h, w, F0, p, False, K, buf, tmp, 4)
+                _step_state(Y, K, T, h, math.sin(k * h), math.cos(k * h), CS, SN, w, F0, M_p,
+                            M_c, l, Kk, Cd, g, d_pin)
             out[i, per + 1] = Y
 
 
@@ -182,10 +245,11 @@ def states_rk4(Y0, w, F0, p, n, periods, out):
 
 @numba.njit(cache=True)
 def sweep(y0, ws, F0, p, n, periods, record, out_state, out_amp):
+    M_p, M_c, l, Kk, Cd, g, d_pin = p[0], p[1], p[2], p[3], p[4], p[5], p[6]
     K = np.zeros((12, 4))
-    buf = np.zeros(28)
-    tmp = np.zeros(4)
+    T = np.zeros(4)
     h = 2.0 * np.pi / n
+    CS, SN = _nodes(h)
     Y = y0.copy()
     for j in range(ws.shape[0]):
         w = ws[j]
@@ -193,7 +257,8 @@ def sweep(y0, ws, F0, p, n, periods, record, out_state, out_amp):
         amp_x = 0.0
         for per in range(periods):
             for k in range(n):
-                _step(k * h, Y, h, w, F0, p, False, K, buf, tmp, 4)
+                _step_state(Y, K, T, h, math.sin(k * h), math.cos(k * h), CS, SN, w, F0,
+                            M_p, M_c, l, Kk, Cd, g, d_pin)
                 if per >= periods - record:
                     if abs(Y[1]) > amp_p:
                         amp_p = abs(Y[1])
@@ -246,7 +311,8 @@ def kernels():
     # the sympy derivation takes seconds: the file is named by a hash of its inputs (the
     # Lagrange equations, the generator and the kernels), so it is derived once per machine
     key = "".join((sp.srepr(lagrange_equations()), inspect.getsource(_symbolic),
-                   inspect.getsource(_source), _KERNELS, repr((_A.tolist(), _B.tolist()))))
+                   inspect.getsource(_source), inspect.getsource(_fast_function),
+                   inspect.getsource(_stage_code), _KERNELS, repr((_A.tolist(), _B.tolist()))))
     digest = hashlib.sha1(key.encode()).hexdigest()[:16]
     path = _cache_dir() / f"ansari_khan_flow_{digest}.py"
     if not path.exists():
@@ -277,13 +343,22 @@ def linear_matrices(model):
     return M, Kl, Cl
 
 
+_FASTEST = {}
+
+
 def _fastest(model):
-    """Largest ``|Im lambda|`` and ``|lambda|`` of the linearised (damped) eqs (4), rad/s."""
-    M, Kl, Cl = linear_matrices(model)
-    Mi = np.linalg.inv(M)
-    A = np.block([[np.zeros((2, 2)), np.eye(2)], [-Mi @ Kl, -Mi @ Cl]])
-    lam = np.linalg.eigvals(A)
-    return float(np.max(np.abs(lam.imag))), float(np.max(np.abs(lam)))
+    """Largest ``|Im lambda|`` and ``|lambda|`` of the linearised (damped) eqs (4), rad/s
+    (computed once per parameter set: :func:`steps_for` asks for it at every shooting step)."""
+    key = tuple(params(model).tolist())
+    if key not in _FASTEST:
+        M, Kl, Cl = linear_matrices(model)
+        Mi = np.linalg.inv(M)
+        A = np.block([[np.zeros((2, 2)), np.eye(2)], [-Mi @ Kl, -Mi @ Cl]])
+        lam = np.linalg.eigvals(A)
+        if len(_FASTEST) > 1024:
+            _FASTEST.clear()
+        _FASTEST[key] = (float(np.max(np.abs(lam.imag))), float(np.max(np.abs(lam))))
+    return _FASTEST[key]
 
 
 def steps_for(model, w, per_fast=24, minimum=64):
