@@ -22,10 +22,11 @@ $(STAMP): requirements.txt pyproject.toml tools/ipython_kernel_config.py
 
 venv: $(STAMP)
 
-# The HTML book, every notebook executed from scratch (no cache is reused).
+# The HTML book, every notebook executed from scratch (no cache is reused): the notebooks run in
+# parallel on every core (tools/build_book.py), then jupyter-book builds the pages from them.
 book: $(STAMP)
 	rm -rf _build
-	$(VENV)/bin/jupyter-book build . --all $(JB_FLAGS)
+	$(PY) tools/build_book.py $(JB_FLAGS)
 	@echo "book: open _build/html/index.html"
 
 # The package's declared layers and no import cycles (contracts in pyproject.toml).

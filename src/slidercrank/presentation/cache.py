@@ -10,6 +10,7 @@ always the one the current code computes.
 """
 from __future__ import annotations
 
+import fcntl
 import hashlib
 import os
 import pickle
@@ -64,15 +65,29 @@ def cached(fn, *args, name: str | None = None, folder: str | Path | None = None,
     key = hashlib.sha256(f"{code_hash()}|{label}|{args!r}|{sorted(kwargs.items())!r}".encode()).hexdigest()[:32]
     path = folder / f"{label}-{key}.pkl"
     if path.exists():
-        with open(path, "rb") as fh:
-            return pickle.load(fh)
-    result = fn(*args, **kwargs)
+        return _load(path)
+    # pages executed in parallel (tools/build_book.py): the first to ask computes, the others wait
+    # for it on a lock file instead of computing the same result again
     try:
         folder.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=folder, suffix=".tmp")
-        with os.fdopen(fd, "wb") as fh:
-            pickle.dump(result, fh, protocol=pickle.HIGHEST_PROTOCOL)
-        os.replace(tmp, path)                              # atomic: parallel chapter builds are safe
+        lock = open(folder / f"{label}-{key}.lock", "w")
     except OSError:
-        pass                                               # a read-only tree: just do not cache
-    return result
+        return fn(*args, **kwargs)                         # a read-only tree: just do not cache
+    with lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if path.exists():
+            return _load(path)
+        result = fn(*args, **kwargs)
+        try:
+            fd, tmp = tempfile.mkstemp(dir=folder, suffix=".tmp")
+            with os.fdopen(fd, "wb") as fh:
+                pickle.dump(result, fh, protocol=pickle.HIGHEST_PROTOCOL)
+            os.replace(tmp, path)                          # atomic: a reader never sees half a file
+        except OSError:
+            pass
+        return result
+
+
+def _load(path: Path):
+    with open(path, "rb") as fh:
+        return pickle.load(fh)

@@ -8,6 +8,8 @@ Each is computed here once, so that every chapter glues the same number:
   ``1 - (r/L)^2 sin^2 theta`` in place of its square root);
 * :func:`accuracy_speed_limits`: the highest crank speed up to which a linear model stays
   within a given percentage of the full multibody model, found by root-finding;
+  :func:`accuracy_study` holds it together with the sweep behind it (:func:`accuracy_sweep`), one
+  picklable result that the book computes once and shares between its chapters;
 * :func:`unstable_share`: the share of crank speeds between a fixed lower speed and the static
   limit (49) at which the modal equations are parametrically unstable.
 
@@ -16,6 +18,7 @@ Units: inch, lbf, second; angles in degrees where the name says ``_deg``.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
@@ -28,7 +31,7 @@ from ..rod import beam, modal, multibody, stability
 from . import published
 
 __all__ = ["TABLE1_EQUATIONS", "ACCURACY_TOL_PCT", "SHARE_OMEGA_MIN", "printed_table1",
-           "table1_audit", "accuracy_speed_limits", "accuracy_sweep", "unstable_share", "main_peak_values",
+           "table1_audit", "accuracy_speed_limits", "accuracy_sweep", "accuracy_study", "AccuracyStudy", "unstable_share", "main_peak_values",
            "timoshenko_frequency_ratio"]
 
 #: Table 1's solution rows, in the printed order, and the published key prefix of each.
@@ -264,6 +267,45 @@ def accuracy_sweep() -> pd.DataFrame:
                      "err_22_pct": _error_pct(S, "22"),
                      "err_exact_tension_pct": _error_pct(S, "exact_tension")})
     return pd.DataFrame.from_records(recs)
+
+
+@dataclass(frozen=True)
+class AccuracyStudy:
+    """Result of :func:`accuracy_study`.
+
+    Attributes
+    ----------
+    tol_pct : float
+        The accuracy criterion (percent of the full model's largest main peak).
+    limits : pandas.DataFrame
+        :func:`accuracy_speed_limits` at ``tol_pct``.
+    sweep : pandas.DataFrame
+        :func:`accuracy_sweep`, the errors at the sweep speeds that bracket the limits.
+    """
+
+    tol_pct: float
+    limits: pd.DataFrame
+    sweep: pd.DataFrame
+
+    def to_frame(self) -> pd.DataFrame:
+        """The sweep (one row per speed parameter S of :data:`SWEEP_S`)."""
+        return self.sweep.copy()
+
+
+def accuracy_study(tol_pct: float = ACCURACY_TOL_PCT) -> AccuracyStudy:
+    """The speed limits of :func:`accuracy_speed_limits` and the sweep behind them, computed once.
+
+    Both come from the same full-model runs; the book's chapters that show them take this one
+    result from the build's shared cache (``presentation.cache.cached``) instead of running the
+    multibody model again.
+
+    Parameters
+    ----------
+    tol_pct : float
+        The accuracy criterion in percent, 0 < tol_pct < 100.
+    """
+    limits = accuracy_speed_limits(tol_pct)                 # validates tol_pct
+    return AccuracyStudy(tol_pct=float(tol_pct), limits=limits, sweep=accuracy_sweep())
 
 
 @lru_cache(maxsize=None)

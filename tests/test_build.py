@@ -1,0 +1,82 @@
+"""The parallel book build's pieces: the shared cache between pages and what it shares.
+
+The whole build is tested in tests/test_book.py (marked ``book``); these are unit tests.
+"""
+from __future__ import annotations
+
+import multiprocessing as mp
+import time
+from pathlib import Path
+
+import pytest
+
+from slidercrank.presentation import cache
+from slidercrank.reproduction import thesis_analysis as ta
+
+
+def _slow_count(path: str) -> int:
+    """Append a line to ``path`` (one line per real computation), then return 7."""
+    with open(path, "a") as fh:
+        fh.write("computed\n")
+    time.sleep(0.5)
+    return 7
+
+
+def _ask(folder: str, log: str, out) -> None:
+    out.put(cache.cached(_slow_count, log, name="slow", folder=folder))
+
+
+def test_parallel_pages_compute_a_shared_result_once(tmp_path):
+    """Two kernels asking for the same result at once: the first computes, the second waits for
+    it on the lock file and reads it (no second computation)."""
+    log = tmp_path / "log.txt"
+    ctx = mp.get_context("fork")
+    out = ctx.Queue()
+    procs = [ctx.Process(target=_ask, args=(str(tmp_path / "c"), str(log), out)) for _ in range(2)]
+    for p in procs:
+        p.start()
+    for p in procs:
+        p.join(30)
+    assert [out.get(timeout=5), out.get(timeout=5)] == [7, 7]
+    assert log.read_text().count("computed") == 1
+    # and a third call, later, reads it from disk
+    assert cache.cached(_slow_count, str(log), name="slow", folder=tmp_path / "c") == 7
+    assert log.read_text().count("computed") == 1
+
+
+def test_a_different_argument_is_a_different_result(tmp_path):
+    log1, log2 = tmp_path / "a.txt", tmp_path / "b.txt"
+    cache.cached(_slow_count, str(log1), name="slow", folder=tmp_path)
+    cache.cached(_slow_count, str(log2), name="slow", folder=tmp_path)
+    assert log1.read_text().count("computed") == 1 and log2.read_text().count("computed") == 1
+
+
+def test_cached_bad_input(tmp_path):
+    with pytest.raises(ValueError, match="fn"):
+        cache.cached(42)
+    with pytest.raises(ValueError, match="name"):
+        cache.cached(_slow_count, "x", name="../escape", folder=tmp_path)
+    f = tmp_path / "file"
+    f.write_text("")
+    with pytest.raises(ValueError, match="folder"):
+        cache.cached(_slow_count, "x", name="slow", folder=f)
+
+
+def test_accuracy_study_bad_input():
+    for bad in (0.0, float("nan"), True, 100.0, "5"):
+        with pytest.raises(ValueError, match="tol_pct"):
+            ta.accuracy_study(bad)
+
+
+def test_accuracy_study_is_the_limits_and_the_sweep():
+    """The shared result holds exactly what the two functions return (the chapters read it)."""
+    study = ta.accuracy_study()
+    assert study.tol_pct == ta.ACCURACY_TOL_PCT
+    assert study.limits.equals(ta.accuracy_speed_limits())
+    assert study.sweep.equals(ta.accuracy_sweep())
+    assert study.to_frame().equals(study.sweep)
+    # the limit of (22) lies inside the sweep interval where its error first exceeds 5 %
+    sw = study.sweep
+    w22 = float(study.limits.set_index("equation").loc["22", "omega_limit"])
+    first_bad = sw.index[sw["err_22_pct"] > study.tol_pct][0]
+    assert sw.omega[first_bad - 1] < w22 < sw.omega[first_bad]
