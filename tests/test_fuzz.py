@@ -33,6 +33,8 @@ PENDING = {
     "pendulum.damped": {("slidercrank.pendulum.damped.basins", "attractors", v)
                         for v in ("nan", "inf", "complex", "bool", "None")},
     "pendulum.bifurcation": {("slidercrank.pendulum.bifurcation.switch_branch", "side", "2-D array")},
+    "pendulum.projection": {("slidercrank.pendulum.projection.modal_q1", "x1", "shape"),
+                            ("slidercrank.pendulum.projection.modal_q1", "phi1", "shape")},
 }
 #: Modules whose public names are only result data classes or re-exports: nothing to fuzz.
 NOTHING_TO_FUZZ = {"pendulum.averaging", "pendulum.periodic"}

@@ -5,23 +5,34 @@ Usage: python tools/fuzz.py [--json OUT] [--timeout SECONDS] [module-prefix]
 For each public callable of the package (the same list as ``tools/bad_input_coverage.py``:
 functions, constructors of data classes that validate their fields, and methods, bound to an
 instance of their class found among the admissible values) whose required parameters all have a
-known admissible value (:func:`good_values`, by parameter name), each parameter in turn is
-replaced by wrong values: NaN, infinity, a string, a complex number, a boolean, a 2-D array where
-a number is expected, and ``None`` for a required parameter.  A wrong value equal to the
-parameter's default (``p_max = inf``), a boolean for a flag and a string for free text
-(``FREE_TEXT``) are not tried.  Every call runs under a wall-clock limit.  Outcomes:
+known admissible value, each parameter in turn is replaced by wrong values: NaN, infinity, a
+string, a complex number, a boolean, a 2-D array where a number is expected, ``None`` for a
+required parameter, and (``shape``) its own admissible value resized to 7 entries when another
+argument is an array that cannot broadcast with it.
+
+Admissible values (:func:`good_values`, built once per process) are looked up by parameter name,
+then per function (``__overrides__``: a damped model, a real symmetry-breaking point located by
+``bifurcation.bifurcation_points`` for the bifurcation locators, a two-revolution curve, Floquet
+inputs, a scorecard frame, an Agg figure, ...).  A result class's constructor is fuzzed field by
+field from an instance its solver built.  Not tried: a wrong value equal to the parameter's default
+(``p_max = inf``, NaN for "not recorded"), a boolean for a flag, a string for free text
+(``FREE_TEXT``, ``FREE_TEXT_IN``), NaN where it means "not computed" (``NAN_OK``), complex where
+eigenvalues are expected (``COMPLEX_OK``).  Every call runs under a wall-clock limit, its standard
+output discarded.  Outcomes:
 
 * ``ValueError`` (the documented error) or ``TypeError`` (a wrong type): good;
 * ``other``: any other exception (the message names no parameter, or a crash deep inside);
 * ``hang``: still running at the limit;
-* ``skipped``: not called (no admissible base arguments, or no instance to bind a method to);
+* ``skipped``: not called; the reason is printed (the parameters with no admissible value and
+  any admissible value whose construction failed, or ``SKIP``'s reason);
 * ``nonfinite``: returned a result holding NaN or infinity;
 * ``accepted``: returned a finite result for a wrong value (for NaN, a string, complex: always
   wrong; for a boolean only where the parameter is not itself a flag);
-* ``broadcast``: a 2-D array accepted and a finite result returned: the vectorised functions
-  broadcast over parameters on purpose, so this counts as good.
+* ``broadcast``: a 2-D array or a 7-entry array accepted and a finite result returned: the
+  vectorised functions broadcast over parameters on purpose, so this counts as good.
 
 The summary line counts cases by outcome; exit status 1 if any case is not good.
+``tests/test_fuzz.py`` is stricter: only a ValueError naming the parameter is good there.
 """
 from __future__ import annotations
 
@@ -385,7 +396,27 @@ def cases_for(func, good):
             out.append((p.name, label, bad))
         if p.default is inspect.Parameter.empty:
             out.append((p.name, "None", None))
+        wrong_shape = _mismatched(p.name, base.get(p.name, p.default), base)
+        if wrong_shape is not None:
+            out.append((p.name, "shape", wrong_shape))
     return base, out
+
+
+def _mismatched(name, value, base):
+    """The parameter's own admissible value resized to 7 entries when another argument is an
+    array whose shape cannot broadcast with (7,): only the shape is wrong (``None`` otherwise)."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.number, np.ndarray)):
+        return None
+    arr = np.asarray(value)
+    if arr.dtype.kind not in "iuf" or arr.ndim > 1 or arr.size == 7:
+        return None
+    for k, v in base.items():
+        if k != name and isinstance(v, np.ndarray) and v.ndim >= 1 and v.dtype.kind in "iuf":
+            try:
+                np.broadcast_shapes(v.shape, (7,))
+            except ValueError:
+                return np.resize(arr, 7)
+    return None
 
 
 def _resolve(qual, good):
@@ -451,7 +482,7 @@ def run(prefix="slidercrank", timeout=10.0):
                     with contextlib.redirect_stdout(io.StringIO()):
                         by_design = _nonfinite_paths(obj(**base))
                 outcome = "nonfinite" if paths - (by_design or set()) else (
-                    "broadcast" if label == "2-D array" else "accepted")
+                    "broadcast" if label in ("2-D array", "shape") else "accepted")
                 msg = ""
             except _Timeout:
                 outcome, msg = "hang", f"> {timeout} s"
