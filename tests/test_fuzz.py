@@ -1,8 +1,10 @@
 """``tools/fuzz.py`` over the finished modules: every public callable (functions, validating
 constructors, methods) is really fuzzed (none skipped) and every wrong value ends in a
 ``ValueError`` whose message names the parameter -- no other exception (not even a bare
-``TypeError``), no hang, no NaN result, no silent acceptance.  A 2-D array accepted by a
-vectorised parameter (``broadcast``) is fine."""
+``TypeError``), no hang, no NaN result, no silent acceptance.  A 2-D or 7-entry array accepted by a
+vectorised parameter (``broadcast``) is fine.  Holes found and waiting for a fix in their module
+are listed case by case (``PENDING``); every module with public callables is either fuzzed here
+or listed in ``NOT_YET`` with the reason."""
 import sys
 import time
 from pathlib import Path
@@ -25,7 +27,17 @@ MODULES = ["pendulum.model", "pendulum.symbolic", "pendulum.averaging", "pendulu
            "pendulum.fullperiod", "rod.steady_state", "rod.axial",
            "rod.design", "rod.modal", "rod.beam", "rod.linear", "rod.mathieu", "rod.multibody_long",
            "numerics.rk4", "pendulum.bifurcation", "pendulum.damped", "reproduction.scorecard",
-           "numerics.peaks", "floquet.hill", "rod.galerkin", "rod.model", "presentation.diagram"]
+           "numerics.peaks", "floquet.hill", "rod.galerkin", "rod.model", "presentation.diagram",
+           "presentation.glue", "floquet.core"]
+#: Modules fuzzed by the tool but not held to zero here yet, with the reason.
+NOT_YET = {
+    "presentation.cache": "folder of a wrong type: a bare TypeError from pathlib",
+    "presentation.plotting": "ax is not checked (AttributeError); file names and folders of a wrong type",
+    "presentation.tables": "columns, labels, units, formats, badges of a wrong type: bare TypeErrors",
+    "reproduction.claims": "text fields take NaN, None, booleans; pattern=None is a bare TypeError",
+    "reproduction.published": "text fields take NaN, None, booleans; an unknown key is a KeyError",
+    "reproduction.rows": "text fields take NaN, None, booleans; computed/tolerance bare TypeErrors",
+}
 #: Holes found and not yet closed in their module (the fix is pending there): these exact cases
 #: are excluded from the module's check, every other case of the module must pass.  Remove an
 #: entry once its module validates the value.
@@ -35,6 +47,15 @@ PENDING = {
     "pendulum.bifurcation": {("slidercrank.pendulum.bifurcation.switch_branch", "side", "2-D array")},
     "pendulum.projection": {("slidercrank.pendulum.projection.modal_q1", "x1", "shape"),
                             ("slidercrank.pendulum.projection.modal_q1", "phi1", "shape")},
+    "floquet.core": (
+        {("slidercrank.floquet.core.monodromy", "graded", v)
+         for v in ("nan", "inf", "string", "complex", "2-D array")}
+        | {("slidercrank.floquet.core.monodromy", "shape", v)
+           for v in ("nan", "inf", "string", "complex", "bool", "2-D array")}
+        | {("slidercrank.floquet.core.monodromy", "exponential", "2-D array"),
+           ("slidercrank.floquet.core.monodromy_rk4", "h", "2-D array"),
+           ("slidercrank.floquet.core.monodromy_rk4", "h", "shape"),
+           ("slidercrank.floquet.core.reversible_monodromy", "Phi_half", "2-D array")}),
 }
 #: Modules whose public names are only result data classes or re-exports: nothing to fuzz.
 NOTHING_TO_FUZZ = {"pendulum.averaging", "pendulum.periodic"}
@@ -76,6 +97,15 @@ def test_fuzz_module(module):
     assert elapsed < PER_MODULE, f"fuzzing {prefix} took {elapsed:.1f} s"
 
 
+def test_every_module_fuzzed_or_listed():
+    """A new module with public callables joins MODULES (or NOT_YET, saying why)."""
+    listed = set(MODULES) | set(NOT_YET)
+    assert not set(MODULES) & set(NOT_YET)
+    unlisted = sorted({q for q, _ in bad_input_coverage.public_callables()
+                       if not any(q.startswith(f"slidercrank.{m}.") for m in listed)})
+    assert not unlisted, f"neither fuzzed nor in NOT_YET: {unlisted}"
+
+
 def test_validate_helpers_refuse_every_wrong_value():
     """The helpers themselves (not in the public list): each wrong scalar value is a
     ``ValueError`` naming the parameter."""
@@ -89,3 +119,13 @@ def test_validate_helpers_refuse_every_wrong_value():
                 continue        # elementwise helpers: arrays are their purpose
             with pytest.raises(ValueError, match="par"):
                 f("par", bad, *extra)
+    for label, bad in fuzz.BAD.items():
+        for f, admissible in ((v.flag, "bool"), (v.text, "string")):
+            if label == admissible:
+                continue
+            with pytest.raises(ValueError, match="par must be"):
+                f("par", bad)
+    with pytest.raises(ValueError, match="par must be"):
+        v.flag("par", None)
+    with pytest.raises(ValueError, match="par must be"):
+        v.text("par", None)
