@@ -1,0 +1,140 @@
+"""Pins behaviour of ``slidercrank.pendulum`` that the other tests left open.
+
+Each test checks the public contract (a result's ``to_frame`` carries the result's own arrays
+under the documented column names; a keyword reaches the computation it names; an error names
+the parameter) or an identity of the physics (the printed cubic's ``C1`` grows like ``rf^2``; a
+harmonic-balance orbit solved from a guess of another truncation is the orbit solved from
+scratch).
+"""
+import numpy as np
+import pytest
+
+from slidercrank.pendulum import fullperiod as fp
+from slidercrank.pendulum import harmonic_balance as hb
+from slidercrank.pendulum import ritz
+from slidercrank.pendulum.ritz import paper_model
+
+M = paper_model()
+WL1 = float(M.linear_modes().frequencies[0])
+
+
+# -- to_frame: the documented columns, holding the result's own values -------------------------
+def test_linear_modes_frame_holds_the_modes():
+    m = M.linear_modes()
+    f = m.to_frame()
+    assert list(f.columns) == ["mode", "omega_rad_s", "X", "Phi", "modal_mass", "modal_stiffness"]
+    np.testing.assert_array_equal(f["modal_mass"], m.modal_mass)
+    np.testing.assert_array_equal(f["modal_stiffness"], m.modal_stiffness)
+    # the modal stiffness over the modal mass is the squared frequency (a second route)
+    np.testing.assert_allclose(f["modal_stiffness"] / f["modal_mass"], f["omega_rad_s"] ** 2, rtol=1e-10)
+
+
+def test_backbone_frames_hold_B2():
+    w = WL1 * np.array([0.9, 0.95, 0.99])
+    for bb in (M.backbone(w), M.printed_backbone(w)):
+        f = bb.to_frame()
+        assert list(f.columns) == ["omega", "B1", "B2", "phi1", "x1"]
+        np.testing.assert_array_equal(f["B2"], bb.B2)
+        np.testing.assert_array_equal(f["B1"], bb.B1)
+    # the printed second formula is not zero: the column is not trivially the consistent zeros
+    assert np.all(np.abs(M.printed_backbone(w).to_frame()["B2"]) > 0)
+
+
+def test_forced_first_harmonic_frame_carries_F0():
+    res = M.forced_first_harmonic([0.5, 2.0], 100.0)
+    f = res.to_frame()
+    assert set(f.columns) == {"rf", "root", "ra1", "phi1", "x1", "stable", "F0"}
+    assert np.all(f["F0"] == 100.0)
+    assert len(f) == int(res.n_real.sum())
+
+
+def test_periodic_orbit_frame_is_one_period_on_an_even_grid():
+    o = fp.shoot(M, 100.0, 2.0)
+    f = o.to_frame()
+    n = o.samples.shape[0] - 1
+    np.testing.assert_allclose(np.diff(f["tau"]), 2 * np.pi / n, rtol=1e-12)
+    assert f["tau"].iloc[0] == 0.0 and f["tau"].iloc[-1] == pytest.approx(2 * np.pi, rel=1e-14)
+    np.testing.assert_allclose(f["t"] * o.omega, f["tau"], rtol=1e-14)
+    np.testing.assert_array_equal(f["phi"], o.samples[:, 1])
+    np.testing.assert_allclose(f["phidot"], o.omega * o.samples[:, 3], rtol=1e-14)
+
+
+def test_hb_orbit_frame_amplitudes_are_the_harmonics():
+    o = hb.solve(M, 100.0, 2.0, 6)
+    f = o.to_frame()
+    assert list(f["harmonic"]) == list(range(7))
+    assert f["phi"].iloc[1] == pytest.approx(abs(o.phi1), rel=1e-14)
+    assert f["x"].iloc[1] == pytest.approx(abs(o.x1), rel=1e-14)
+    assert f["phi"].iloc[0] == pytest.approx(abs(o.phi_mean), abs=1e-15)
+    # x and phi differ (two coordinates, not one read twice)
+    assert not np.allclose(f["x"], f["phi"])
+
+
+# -- harmonic balance from a guess of another truncation ----------------------------------------
+@pytest.mark.parametrize("H_from, H_to", [(4, 8), (8, 5)])
+def test_hb_guess_of_another_truncation_converges_to_the_same_orbit(H_from, H_to):
+    g = hb.solve(M, 100.0, 2.0, H_from)
+    a = hb.solve(M, 100.0, 2.0, H_to, guess=g)
+    b = hb.solve(M, 100.0, 2.0, H_to)
+    assert a.harmonics == H_to
+    np.testing.assert_allclose(a.coefficients, b.coefficients, atol=1e-10)
+    # the resized guess is already close: the low harmonics agree with the guess's
+    assert a.phi1 == pytest.approx(g.phi1, rel=1e-3)
+
+
+# -- ritz: the functional form passes its keywords through ----------------------------------------
+def test_ritz_coefficients_function_is_the_method_with_its_keywords():
+    w = np.array([0.8, 1.0]) * WL1
+    for kw in ({}, {"gravity_sign": -1}, {"quartic_gravity": False},
+               {"gravity_sign": -1, "quartic_gravity": False}):
+        got = ritz.ritz_coefficients(M, w, **kw)
+        want = M.ritz_coefficients(w, **kw)
+        assert got.keys() == want.keys()
+        for k in want:
+            np.testing.assert_array_equal(got[k], want[k])
+    # the keywords change the coefficients (so passing them through is observable)
+    flipped = ritz.ritz_coefficients(M, w, gravity_sign=-1)
+    plain = ritz.ritz_coefficients(M, w)
+    assert any(not np.allclose(flipped[k], plain[k]) for k in plain)
+
+
+# -- the printed cubic: C1* = Mc A2^3 B1st^3 wL1^2 rf^2 / (2 l^2) grows like rf^2 --------------
+def test_printed_forced_coefficients_depend_on_rf():
+    rf = np.array([0.5, 1.0, 2.0])
+    c = M.printed_forced_coefficients(rf, 100.0)
+    np.testing.assert_allclose(c.C1 / c.C1[1], rf**2, rtol=1e-12)
+    assert c.C3[0] == pytest.approx(-100.0)
+
+
+# -- bad input names the parameter ------------------------------------------------------------------
+@pytest.mark.parametrize("maxiter", [0, 2.5, True])
+def test_free_orbit_maxiter_is_named(maxiter):
+    with pytest.raises(ValueError, match="maxiter must be an integer >= 1"):
+        fp.free_orbit(M, 0.5, maxiter=maxiter)
+
+
+# -- bifurcation: the continuation limits reach both families; a dimensionless criterion --------
+def test_symmetric_branches_pass_max_steps_to_both_families():
+    from slidercrank.pendulum import bifurcation as bf
+    for br in bf.symmetric_branches(M, 100.0, rf_max=10.0, max_steps=4):
+        assert len(br.orbits) == 5, br.label
+        assert "max_steps" in br.reason, br.label
+
+
+def test_shaken_pendulum_criterion_is_dimensionless():
+    # (x1 omega)^2 / (2 g l) is a pure number: the same in ft-lbf-s and in SI
+    from slidercrank.pendulum import bifurcation as bf
+    si = paper_model("SI")
+    F0_si = 100.0 * 4.4482216152605        # lbf -> N
+    a = bf.bifurcation_points(M, 100.0, rf_max=4.0)
+    b = bf.bifurcation_points(si, F0_si, rf_max=4.0)
+    assert list(a["kind"]) == list(b["kind"])
+    np.testing.assert_allclose(a["rf"], b["rf"], rtol=1e-6)
+    np.testing.assert_allclose(a["aw2_over_2gl"], b["aw2_over_2gl"], rtol=1e-5)
+    assert np.all(a["aw2_over_2gl"] > 0)
+
+
+@pytest.mark.parametrize("max_steps", [0, 1.5, False])
+def test_continue_branch_max_steps_is_named(max_steps):
+    with pytest.raises(ValueError, match="max_steps must be an integer >= 1"):
+        fp.continue_branch(M, fp.shoot(M, 100.0, 2.0), 1, max_steps=max_steps)

@@ -1,0 +1,349 @@
+"""A sampled mutation score for ``slidercrank.rod`` and ``slidercrank.pendulum``.
+
+Running every mutant of the two elastic-rod / pendulum subpackages (several thousand, with tests
+that integrate ODEs) does not fit on a small machine, so this tool measures the score on a seeded,
+stratified random sample and reports it as a sample: killed / run per module with a 95 % Wilson
+interval, the pooled count, and the population-weighted estimate of the whole score.
+
+Usage (from the repository root)::
+
+    python tools/mutation_sample.py prepare [--workdir DIR]   # copy the tree, generate all mutants
+    python tools/mutation_sample.py sample  [--workdir DIR] [--seed S] [--per-module N] [--per-core M]
+    python tools/mutation_sample.py run     [--workdir DIR] [--chunk K]   # run the unrun sampled ones
+    python tools/mutation_sample.py score   [--workdir DIR] [--markdown]
+
+``make mutants-sample`` runs the four in turn.  The work happens in a copy of ``src/``, ``tests/``
+and ``pyproject.toml`` (default ``_build/mutants-sample/``) whose ``[tool.mutmut]`` section is
+replaced by :data:`MUTMUT_SECTION`, so the full ``make mutants`` (configured in the repository's own
+``pyproject.toml``) and the shared ``mutants/`` folder are untouched.
+
+Choices, and why:
+
+* ``pendulum/_flow.py`` is not mutated: it is numba-compiled straight-line code generated from the
+  Lagrange equations; mutmut's trampolines (plain Python dispatchers) cannot run inside an
+  ``@njit`` function.  The code it is generated from (``ritz``, ``symbolic``) is mutated.
+* ``process_isolation = "forkserver"``: each mutant runs in a process forked from a server that has
+  only *collected* the tests.  With the default ``fork`` the workers would inherit the main
+  process's ``functools.lru_cache`` contents (``pendulum.flow``, ``symbolic``, ``harmonic_balance``,
+  ``model``), and a mutant inside a memoised function would be scored "survived" without ever
+  having run.  A function called at import time still runs un-mutated in the server; the
+  survivor list says so where it matters.
+* A mutant no selected test reaches ("no tests") counts as surviving, as in ``mutation_score.py``.
+* The sample is stratified by module: every module gets ``--per-module`` mutants drawn uniformly
+  without replacement (``random.Random(seed)``, names sorted first so the draw does not depend on
+  file order), the numerical cores in :data:`CORES` get ``--per-core``; a module with fewer
+  mutants is run completely.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import random
+import re
+import shutil
+import subprocess
+import sys
+from collections import defaultdict
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+DEFAULT_WORKDIR = ROOT / "_build" / "mutants-sample"
+
+#: numerical cores: sampled more densely
+CORES = (
+    "slidercrank.rod.galerkin", "slidercrank.rod.modal", "slidercrank.rod.zones",
+    "slidercrank.rod.zone_core", "slidercrank.rod.mathieu", "slidercrank.rod.steady_state",
+    "slidercrank.pendulum.model", "slidercrank.pendulum.averaging",
+    "slidercrank.pendulum.fullperiod", "slidercrank.pendulum.bifurcation",
+    "slidercrank.pendulum.harmonic_balance",
+)
+
+#: fast but strong: the unit tests of rod/ and pendulum/ (never the book-building tests)
+TEST_SELECTION = (
+    "tests/test_rod_model.py", "tests/test_mutants_rod_model.py", "tests/test_beam.py",
+    "tests/test_fem.py", "tests/test_modal.py", "tests/test_zones.py", "tests/test_steady_state.py",
+    "tests/test_stability.py", "tests/test_design.py", "tests/test_multibody.py",
+    "tests/test_multibody_long.py", "tests/test_damped.py", "tests/test_bifurcation.py",
+    "tests/test_fullperiod.py", "tests/test_harmonic_balance.py", "tests/test_periodic.py",
+    "tests/test_ritz.py", "tests/test_pendulum_corrections.py", "tests/test_pendulum_hangs.py",
+    "tests/test_bad_input_core.py", "tests/test_bad_input_pendulum.py",
+    "tests/test_pendulum_bad_input_new.py", "tests/test_regressions.py", "tests/test_properties.py",
+    "tests/test_mutants_rod.py", "tests/test_mutants_pendulum.py",
+)
+
+#: the integration tests of 4 s and more (each would be run for every surviving mutant it reaches);
+#: a mutant only they would kill counts as surviving here
+DESELECT = (
+    "tests/test_zones.py::test_damped_coupled_radius_against_steady_state_monodromy",
+    "tests/test_zones.py::test_damping_shrinks_zones_and_matches_shifted_problem",
+    "tests/test_zones.py::test_no_zone_missed_against_brute_force_scan",
+    "tests/test_zones.py::test_exact_force_edges_against_solve_ivp_to_1e8",
+    "tests/test_zones.py::test_mode_convergence",
+    "tests/test_zones.py::test_coupled_eq20_against_stability_coupled_boundaries",
+    "tests/test_properties.py::test_hill_and_monodromy_agree_away_from_boundaries",
+    "tests/test_properties.py::test_two_floquet_methods_agree",
+    "tests/test_properties.py::test_mode_n_is_mode_1_rescaled",
+    "tests/test_pendulum_corrections.py::test_force_for_amplitude_returns_every_root",
+    "tests/test_regressions.py::test_forced_orbit_far_from_its_branch_finishes",
+    "tests/test_steady_state.py::test_transient_settles_on_the_periodic_solution",
+    "tests/test_periodic.py::test_backbone_stays_on_the_fundamental_family_for_a_lone_large_amplitude",
+    "tests/test_stability.py::test_hill_and_monodromy_agree_on_boundaries[1.0-3]",
+    "tests/test_fem.py::test_zone_edges_move_to_larger_S_and_agree_with_hill",
+)
+
+MUTMUT_SECTION = """[tool.mutmut]
+source_paths = ["src/slidercrank"]
+only_mutate = ["src/slidercrank/rod/*", "src/slidercrank/pendulum/*"]
+do_not_mutate = ["src/slidercrank/pendulum/_flow.py", "*/__init__.py"]
+process_isolation = "forkserver"
+pytest_add_cli_args = ["-p", "no:cacheprovider", "-m", "not book", {deselect}]
+pytest_add_cli_args_test_selection = [{tests}]
+"""
+
+_LINE = re.compile(r"\s*(\S+__mutmut_\d+): (\w[\w ]*)")
+
+
+def _mutmut(workdir: Path) -> list[str]:
+    exe = Path(sys.executable).with_name("mutmut")
+    return ["nice", "-n", "19", str(exe)]
+
+
+def _env(workdir: Path) -> dict:
+    env = dict(os.environ)
+    env["SLIDERCRANK_CACHE"] = str(workdir / "cache")     # the generated flow modules of mutants
+    return env
+
+
+def prepare(workdir: Path, all_tests: bool = False) -> int:
+    """Copy the tree into ``workdir`` and generate every mutant (no test runs); with
+    ``all_tests`` the slow tests of :data:`DESELECT` stay in the selection (the recheck)."""
+    if workdir.exists():
+        shutil.rmtree(workdir)
+    workdir.mkdir(parents=True)
+    shutil.copytree(ROOT / "src", workdir / "src", ignore=shutil.ignore_patterns("__pycache__", "*.egg-info"))
+    shutil.copytree(ROOT / "tests", workdir / "tests", ignore=shutil.ignore_patterns("__pycache__"))
+    text = (ROOT / "pyproject.toml").read_text()
+    tests = ", ".join(f'"{t}"' for t in TEST_SELECTION if (ROOT / t).exists())
+    deselect = "" if all_tests else ", ".join(f'"--deselect", "{t}"' for t in DESELECT)
+    section = MUTMUT_SECTION.format(tests=tests, deselect=deselect)
+    text, n = re.subn(r"(?ms)^\[tool\.mutmut\]\n.*?(?=^\[|\Z)", section + "\n", text)
+    if n != 1:
+        raise SystemExit("pyproject.toml: no [tool.mutmut] section to replace")
+    (workdir / "pyproject.toml").write_text(text)
+    code = (
+        "import os\n"
+        "from mutmut import __main__ as M\n"
+        "from mutmut.configuration import config, get_mutants_dir\n"
+        "from mutmut.utils.file_utils import copy_src_dir, copy_also_copy_files, setup_source_paths\n"
+        "config(); os.makedirs(get_mutants_dir(), exist_ok=True)\n"
+        "copy_src_dir(); copy_also_copy_files(); setup_source_paths()\n"
+        "M.set_mutant_under_test('mutant_generation')\n"
+        "s = M.create_mutants(1)\n"
+        "print('mutated files', s.mutated, 'ignored', s.ignored, 'unmodified', s.unmodified)\n"
+    )
+    subprocess.run(["nice", "-n", "10", sys.executable, "-c", code], cwd=workdir, check=True,
+                   env=_env(workdir))
+    return 0
+
+
+def results(workdir: Path) -> dict[str, str]:
+    """``mutant name -> status`` for every generated mutant (``mutmut results --all true``)."""
+    out = subprocess.run(_mutmut(workdir) + ["results", "--all", "true"], cwd=workdir, check=True,
+                         capture_output=True, text=True, env=_env(workdir)).stdout
+    return {m.group(1): m.group(2).strip() for m in map(_LINE.match, out.splitlines()) if m}
+
+
+def module_of(name: str) -> str:
+    return name.partition("__mutmut_")[0].rsplit(".", 1)[0]
+
+
+def draw(names, seed: int, per_module: int, per_core: int) -> list[str]:
+    """Stratified sample: ``per_module`` (``per_core`` for :data:`CORES`) names per module."""
+    by = defaultdict(list)
+    for name in sorted(names):
+        by[module_of(name)].append(name)
+    chosen = []
+    for module in sorted(by):
+        k = per_core if module in CORES else per_module
+        # one seeded permutation per module: a larger k extends the sample, never redraws it
+        order = list(by[module])
+        random.Random(f"{seed}:{module}").shuffle(order)
+        chosen += order[:k]
+    return chosen
+
+
+def sample(workdir: Path, seed: int, per_module: int, per_core: int, survivors_of=None) -> int:
+    allr = results(workdir)
+    chosen = draw(allr, seed, per_module, per_core)
+    if survivors_of is not None:
+        # the recheck: the first pass's sampled survivors, run again with every unit test
+        first = json.loads((survivors_of / "sample.json").read_text())
+        done = results(survivors_of)
+        chosen = [n for n in first["names"] if done.get(n, "not checked") not in KILLED + ("not checked",)]
+        seed, per_module, per_core = first["seed"], first["per_module"], first["per_core"]
+    population = defaultdict(int)
+    for name in allr:
+        population[module_of(name)] += 1
+    (workdir / "sample.json").write_text(json.dumps(
+        {"seed": seed, "per_module": per_module, "per_core": per_core,
+         "population": dict(sorted(population.items())), "names": chosen}, indent=1))
+    print(f"{len(allr)} mutants in {len(population)} modules; sampled {len(chosen)} (seed {seed})")
+    return 0
+
+
+def run(workdir: Path, chunk: int) -> int:
+    """Run the sampled mutants that have no result yet, ``chunk`` names per mutmut call."""
+    names = json.loads((workdir / "sample.json").read_text())["names"]
+    while True:
+        status = results(workdir)
+        todo = [n for n in names if status.get(n, "not checked") == "not checked"]
+        print(f"{len(names) - len(todo)} / {len(names)} sampled mutants have a result", flush=True)
+        if not todo:
+            return 0
+        batch = todo[:chunk]
+        rc = subprocess.run(_mutmut(workdir) + ["run", "--max-children", "1", *batch], cwd=workdir,
+                            env=_env(workdir)).returncode
+        after = results(workdir)
+        if all(after.get(n, "not checked") == "not checked" for n in batch):
+            print(f"mutmut run made no progress (exit {rc})")
+            return 1
+
+
+def verify(workdir: Path, names, tests) -> int:
+    """Run each mutant in ``names`` against the pytest node ids / files ``tests`` (from the
+    repository) directly, the way mutmut does (the trampolines read ``MUTANT_UNDER_TEST``), to
+    see whether new tests kill it before the recheck pass.  Prints ``killed`` / ``SURVIVED``."""
+    mdir = workdir / "mutants"
+    for t in tests:
+        src = ROOT / t.split("::")[0]
+        shutil.copy2(src, mdir / t.split("::")[0])
+    env = _env(workdir)
+    env["PYTHONPATH"] = str(mdir / "src")
+    survived = 0
+    for name in ["", *names]:
+        env["MUTANT_UNDER_TEST"] = name
+        rc = subprocess.run(["nice", "-n", "19", sys.executable, "-m", "pytest", "-x", "-q",
+                             "-p", "no:cacheprovider", "-p", "no:randomly", *tests],
+                            cwd=mdir, env=env, capture_output=True, text=True).returncode
+        if not name:       # the un-mutated code must pass, or a "kill" means nothing
+            if rc != 0:
+                print(f"the tests fail without a mutant (exit {rc}): nothing to verify")
+                return 1
+            continue
+        survived += rc == 0
+        print(f"{'SURVIVED' if rc == 0 else 'killed  '} (exit {rc}) {name}", flush=True)
+        with open(workdir / "verify.jsonl", "a") as fh:
+            fh.write(json.dumps({"name": name, "tests": list(tests), "exit": rc}) + "\n")
+    return 0
+
+
+def wilson(k: int, n: int, z: float = 1.959964) -> tuple[float, float]:
+    """95 % Wilson score interval of a binomial proportion ``k / n``."""
+    if n == 0:
+        return (0.0, 1.0)
+    p = k / n
+    d = 1 + z * z / n
+    c = (p + z * z / (2 * n)) / d
+    h = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / d
+    return (max(0.0, c - h), min(1.0, c + h))
+
+
+KILLED = ("killed", "timeout")
+
+
+def score(workdir: Path, markdown: bool, recheck=None) -> int:
+    meta = json.loads((workdir / "sample.json").read_text())
+    status = results(workdir)
+    if recheck is not None and (recheck / "sample.json").exists():
+        # a survivor of the fast selection that a slow unit test kills counts as killed
+        again = results(recheck)
+        status.update({n: "killed" for n, st in again.items() if st in KILLED and n in status})
+    pop = meta["population"]
+    per = defaultdict(lambda: [0, 0, 0])       # killed, run, sampled
+    survivors = []
+    for name in meta["names"]:
+        st = status.get(name, "not checked")
+        row = per[module_of(name)]
+        row[2] += 1
+        if st == "not checked":
+            continue
+        row[1] += 1
+        if st in KILLED:
+            row[0] += 1
+        else:
+            survivors.append((name, st))
+    rows = []
+    for pkg in ("slidercrank.rod", "slidercrank.pendulum", "slidercrank"):
+        mods = [m for m in sorted(pop) if m.startswith(pkg + ".") or pkg == "slidercrank"]
+        if pkg == "slidercrank":
+            mods = sorted(pop)
+        k = sum(per[m][0] for m in mods)
+        n = sum(per[m][1] for m in mods)
+        N = sum(pop[m] for m in mods)
+        # population-weighted (stratified) estimate and its normal-approximation interval
+        w = [(pop[m] / N, per[m][0] / per[m][1], per[m][1], pop[m]) for m in mods if per[m][1]]
+        cover = sum(x[0] for x in w)
+        est = sum(x[0] * x[1] for x in w) / cover if cover else float("nan")
+        var = sum((x[0] / cover) ** 2 * x[1] * (1 - x[1]) / x[2] * (1 - x[2] / x[3]) for x in w) if cover else 0
+        rows.append((pkg, k, n, N, est, math.sqrt(var)))
+    if markdown:
+        print("| module | mutants | run | killed | score | 95 % Wilson |")
+        print("|---|---:|---:|---:|---:|---|")
+    for m in sorted(pop):
+        k, n, s = per[m]
+        lo, hi = wilson(k, n)
+        sc = f"{100 * k / n:5.1f} %" if n else "  -  "
+        if markdown:
+            print(f"| `{m.removeprefix('slidercrank.')}` | {pop[m]} | {n} | {k} | {sc} | "
+                  f"{100 * lo:.0f}-{100 * hi:.0f} % |")
+        else:
+            extra = f" ({s - n} sampled, not run)" if s > n else ""
+            print(f"{m:<42s} {pop[m]:5d} mutants  {k:3d} / {n:3d} killed  {sc}  "
+                  f"[{100 * lo:5.1f}, {100 * hi:5.1f}]{extra}")
+    for pkg, k, n, N, est, se in rows:
+        lo, hi = wilson(k, n)
+        label = "all" if pkg == "slidercrank" else pkg.removeprefix("slidercrank.") + "/"
+        line = (f"{label}: {N} mutants, {k} / {n} sampled killed = {100 * k / max(n, 1):.1f} % "
+                f"(Wilson 95 %: {100 * lo:.1f}-{100 * hi:.1f} %); weighted by module size "
+                f"{100 * est:.1f} % +- {196 * se:.1f}")
+        print(("| **" + label + "** | " + f"{N} | {n} | {k} | {100 * k / max(n, 1):.1f} % | "
+               f"{100 * lo:.0f}-{100 * hi:.0f} % |") if markdown else line)
+    if not markdown:
+        print(f"{len(survivors)} sampled survivors (seed {meta['seed']})")
+        for name, st in survivors:
+            print(f"  {name}: {st}")
+    return 0
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("step", choices=("prepare", "sample", "run", "score", "verify"))
+    ap.add_argument("names", nargs="*", help="verify: mutant names")
+    ap.add_argument("--tests", nargs="*", default=[], help="verify: test files or node ids")
+    ap.add_argument("--workdir", type=Path, default=DEFAULT_WORKDIR)
+    ap.add_argument("--seed", type=int, default=20261216)
+    ap.add_argument("--per-module", type=int, default=12)
+    ap.add_argument("--per-core", type=int, default=20)
+    ap.add_argument("--chunk", type=int, default=2000)
+    ap.add_argument("--markdown", action="store_true")
+    ap.add_argument("--all-tests", action="store_true", help="prepare: keep the slow tests")
+    ap.add_argument("--survivors-of", type=Path, help="sample: the survivors of this workdir")
+    ap.add_argument("--recheck", type=Path, help="score: survivors rechecked in this workdir")
+    a = ap.parse_intermixed_args(argv)
+    wd = a.workdir.resolve()
+    if a.step == "prepare":
+        return prepare(wd, a.all_tests)
+    if a.step == "sample":
+        return sample(wd, a.seed, a.per_module, a.per_core,
+                      a.survivors_of.resolve() if a.survivors_of else None)
+    if a.step == "run":
+        return run(wd, a.chunk)
+    if a.step == "verify":
+        return verify(wd, a.names, a.tests)
+    return score(wd, a.markdown, a.recheck.resolve() if a.recheck else None)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
