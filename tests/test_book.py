@@ -52,7 +52,7 @@ def tiny_book(tmp_path: Path, cell: str) -> Path:
     return tmp_path
 
 
-@pytest.mark.parametrize("cell, should_pass", [
+CELLS = [
     ("x = 1 + 1", True),
     ("raise RuntimeError('boom')", False),
     # a RuntimeWarning in a chapter kernel is an error (slidercrank._kernel, loaded by the venv's
@@ -60,13 +60,32 @@ def tiny_book(tmp_path: Path, cell: str) -> Path:
     ("import numpy as np\nx = np.log(np.zeros(1))", False),
     ("from myst_nb import glue\nglue('peak', float('nan'), display=False)", False),
     ("from myst_nb import glue\nglue('peak', 0.25, display=False)", True),
-])
-def test_a_raising_cell_fails_the_build(tmp_path, cell, should_pass):
+]
+
+
+@pytest.fixture(scope="module")
+def tiny_builds(tmp_path_factory):
+    """Build the throw-away books of CELLS, two at a time (each is mostly start-up: Sphinx and one
+    kernel), and return each build's (exit code, log)."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    def build(i_cell):
+        i, (cell, _) = i_cell
+        book = tiny_book(tmp_path_factory.mktemp(f"tiny{i}"), cell)
+        proc = subprocess.run([JB, "build", str(book), *FLAGS], capture_output=True, text=True,
+                              timeout=600)
+        return proc.returncode, proc.stdout[-3000:] + proc.stderr[-3000:]
+
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        return list(pool.map(build, enumerate(CELLS)))
+
+
+@pytest.mark.parametrize("i", range(len(CELLS)), ids=[c for c, _ in CELLS])
+def test_a_raising_cell_fails_the_build(tiny_builds, i):
     """With this config a cell that raises makes the build exit non-zero (and a clean one does
     not), so a broken chapter cannot hide in a report file."""
-    book = tiny_book(tmp_path, cell)
-    proc = subprocess.run([JB, "build", str(book), *FLAGS], capture_output=True, text=True, timeout=600)
-    assert (proc.returncode == 0) == should_pass, proc.stdout[-3000:] + proc.stderr[-3000:]
+    rc, log = tiny_builds[i]
+    assert (rc == 0) == CELLS[i][1], log
 
 
 def test_config_makes_the_build_a_real_test():
@@ -83,10 +102,14 @@ def test_config_makes_the_build_a_real_test():
 
 
 def test_the_book_builds_from_scratch():
-    """Clean build of the whole book; every page of the table of contents and every figure
-    is produced."""
+    """Clean build of the whole book (as ``make book``); every page of the table of contents and
+    every figure is produced; the later HTML tests (tests/test_chapters.py,
+    tests/test_offline_math.py) judge this one build."""
     shutil.rmtree(ROOT / "_build", ignore_errors=True)
-    proc = subprocess.run([JB, "build", str(ROOT), *FLAGS], capture_output=True, text=True, timeout=3600)
+    # as make book: the notebooks in parallel, then jupyter-book from them (tools/build_book.py
+    # fails when a page was not taken from that execution)
+    proc = subprocess.run([sys.executable, str(ROOT / "tools" / "build_book.py"), *FLAGS[1:]],
+                          capture_output=True, text=True, timeout=3600)
     log = proc.stdout + proc.stderr
     assert proc.returncode == 0, log[-6000:]
     assert not re.search(r"\bWARNING\b(?!.*Kernel is running over TCP)", "\n".join(
@@ -103,3 +126,16 @@ def test_the_book_builds_from_scratch():
         n_fig = (ROOT / (f + ".md")).read_text().count("{glue:figure}")
         n_img = (html / (f + ".html")).read_text().count("<img")
         assert n_img >= n_fig, f"{f}: {n_fig} figures declared, {n_img} images rendered"
+    # the Build times page shows the times the build measured: one row per notebook page, each
+    # the wall time of that page's execution in tools/build_book.py
+    import json
+
+    from bs4 import BeautifulSoup
+
+    measured = json.loads((ROOT / "_build" / "notebook_times.json").read_text())["pages"]
+    soup = BeautifulSoup((html / "book" / "build_times.html").read_text(), "html.parser")
+    cells = [[c.get_text(" ").strip() for c in tr.find_all("td")] for tr in soup.find_all("tr")]
+    rows = {c[0]: float(c[3]) for c in cells if len(c) == 5 and c[0].startswith("book/")}
+    assert set(rows) == {p[:-3] for p in measured}, rows
+    for doc, secs in rows.items():
+        assert secs == pytest.approx(measured[doc + ".md"], abs=0.006), doc

@@ -109,7 +109,22 @@ def write_config() -> None:
                       + yaml.safe_dump(cfg, sort_keys=False))
 
 
+def jupyter_book(jobs: int, args: list[str]) -> None:
+    """``jupyter-book ARGS`` with Sphinx running ``jobs`` processes."""
+    import functools
+
+    import jupyter_book.sphinx
+    from jupyter_book.cli.main import main as jb_main
+
+    jupyter_book.sphinx.build_sphinx = functools.partial(jupyter_book.sphinx.build_sphinx, jobs=jobs)
+    sys.argv = ["jupyter-book", *args]
+    jb_main()
+
+
 def main(argv: list[str]) -> int:
+    if argv[:1] == ["--jupyter-book"]:
+        jupyter_book(int(argv[1]), argv[2:])
+        return 0
     jobs = os.cpu_count() or 1
     if "--jobs" in argv:
         i = argv.index("--jobs")
@@ -170,8 +185,10 @@ def main(argv: list[str]) -> int:
                                                            "pages": times}, indent=1))
 
     write_config()
-    jb = str(Path(sys.executable).parent / "jupyter-book")
-    cmd = [jb, "build", str(ROOT), "--all", "--config", str(CONFIG), *flags]
+    # jupyter-book's command line has no -j: run it with its build_sphinx given jobs=N, so Sphinx
+    # reads and writes the pages on every core too
+    cmd = [sys.executable, str(Path(__file__).resolve()), "--jupyter-book", str(jobs),
+           "build", str(ROOT), "--all", "--config", str(CONFIG), *flags]
     print(" ".join(cmd), flush=True)
     t1 = time.perf_counter()
     import subprocess

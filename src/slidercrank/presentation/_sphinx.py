@@ -6,6 +6,12 @@
 * Registers the pybtex style ``authoryear``: the bibliography is labelled and sorted by author and
   year ("Neubauer, 1963", "Ansari and Khan, 1986"), matching the author-year citations in the text
   (``bibtex_reference_style: author_year``), instead of the default alpha labels ("Neu63").
+* Declares two extensions that Jupyter Book loads, ``sphinx_jupyterbook_latex`` and
+  ``sphinx_multitoc_numbering``, safe for parallel reading (their ``setup`` returns no metadata,
+  which Sphinx reads as "unknown": a warning, an error under ``-W``, and a serial read).  Both keep
+  no state in the build environment: the first adds node classes and LaTeX-only transforms, the
+  second replaces the section numbering that Sphinx runs once, after all documents are read
+  and merged.  So ``tools/build_book.py`` can read and write the pages on every core.
 * Adds ``book/_static/vendor`` (the pinned MathJax that ``mathjax_path`` in ``_config.yml`` points
   at) to ``html_static_path`` when the folder exists, so it is copied into ``_build/html/_static``;
   a throw-away book without it still builds (its pages then have no typeset math).
@@ -58,8 +64,21 @@ def _add_vendor_static(app, config):
         config.html_static_path = paths + [str(vendor)]
 
 
+#: Extensions loaded by Jupyter Book that keep no environment state but declare nothing.
+PARALLEL_SAFE = ("sphinx_jupyterbook_latex", "sphinx_multitoc_numbering")
+
+
+def _declare_parallel_safe(app):
+    # at builder-inited every extension is loaded (some load after this one)
+    for name in PARALLEL_SAFE:
+        ext = app.extensions.get(name)
+        if ext is not None and ext.parallel_read_safe is None:
+            ext.parallel_read_safe = True
+
+
 def setup(app):
     os.environ[BOOK_BUILD_ENV] = "1"
+    app.connect("builder-inited", _declare_parallel_safe)
     app.connect("config-inited", _add_vendor_static)
     from pybtex.plugin import register_plugin
 
