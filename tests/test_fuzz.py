@@ -7,6 +7,7 @@ are listed case by case (``PENDING``); every module with public callables is eit
 or listed in ``NOT_YET`` with the reason."""
 import sys
 import time
+import warnings
 from pathlib import Path
 
 import pytest
@@ -39,8 +40,8 @@ NOT_YET = {
     "reproduction.rows": "text fields take NaN, None, booleans; computed/tolerance bare TypeErrors",
 }
 #: Holes found and not yet closed in their module (the fix is pending there): these exact cases
-#: are excluded from the module's check, every other case of the module must pass.  Remove an
-#: entry once its module validates the value.
+#: are excluded from the module's check, every other case of the module must pass.  Once its
+#: module validates the value the test warns "closed, remove from PENDING": delete the entry.
 PENDING = {
     "pendulum.damped": {("slidercrank.pendulum.damped.basins", "attractors", v)
                         for v in ("nan", "inf", "complex", "bool", "None")},
@@ -78,7 +79,8 @@ def test_fuzz_module(module):
     pending = PENDING.get(module, set())
     still_bad = {(r["function"], r["param"], r["value"]) for r in results
                  if r["outcome"] != "ValueError" or r["param"] not in r["message"]}
-    assert pending <= still_bad, f"closed (remove from PENDING): {sorted(pending - still_bad)}"
+    if pending - still_bad:     # fixed in its module meanwhile: the entry is stale, say so
+        warnings.warn(f"closed, remove from PENDING: {sorted(pending - still_bad)}", stacklevel=1)
     results = [r for r in results if (r["function"], r["param"], r["value"]) not in pending]
     skipped = sorted(r["function"] for r in results if r["outcome"] == "skipped")
     assert not skipped, f"not fuzzed: {skipped}"

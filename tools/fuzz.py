@@ -186,6 +186,8 @@ def _bifurcation_bases(g):
     sb = next(p for p in pts if p.kind == "symmetry-breaking")
     o = g["__overrides__"]
     o["locate"] = {"orbit": sb.orbit, "kind": sb.kind}
+    # a symmetry-breaking pitchfork is a branch point of the full-period family too
+    o["locate_branch_point"] = {"orbit": sb.orbit}
     o["switch_branch"] = {"point": sb, "max_steps": 2}
     o["two_parameter_locus"] = {"point": sb, "F0_min": 450.0, "F0_max": 550.0, "max_steps": 2}
 
