@@ -159,9 +159,7 @@ def _steps(revolutions, dtheta_deg):
 
 def _options(axial_force, modes, centripetal, dtheta_deg):
     model = _axial.resolve(axial_force)
-    if isinstance(modes, (bool, np.bool_)) or not isinstance(modes, (int, np.integer)):
-        raise ValueError(f"modes must be an integer >= 1, got {modes!r}")
-    m = mode_numbers(modes).size
+    m = mode_numbers(integer_at_least("modes", modes, 1)).size
     centripetal = flag("centripetal", centripetal)
     dtheta_deg = float(in_range("dtheta_deg", scalar("dtheta_deg", dtheta_deg), lo=0.0, hi=5.0, lo_open=True))
     return model, m, bool(centripetal), dtheta_deg
