@@ -21,7 +21,7 @@ def test_published_keys_are_unique_and_retrievable():
     keys = [e.key for e in published.all_entries()]
     assert len(keys) == len(set(keys))
     assert published.get(keys[0]).key == keys[0]
-    with pytest.raises(KeyError, match="no published entry"):
+    with pytest.raises(ValueError, match="key: no published entry"):
         published.get("no.such.key")
 
 

@@ -29,7 +29,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validate import finite, integer_at_least, positive
+from .._validate import choice, finite, flag, integer_at_least, positive, scalar
 from ..numerics.rk4 import compose, rk4_step_maps
 
 
@@ -133,8 +133,13 @@ def monodromy(A, t0=0.0, t1=2 * np.pi, steps=256, graded=False, exponential="gen
     if np.any(t1 < t0):
         raise ValueError("t1 must be >= t0 at every point of the batch (t1 = t0: the identity)")
     steps = integer_at_least("steps", steps, 1)
-    if exponential not in ("general", "second_order"):
-        raise ValueError(f"exponential must be one of ['general', 'second_order'], got {exponential!r}")
+    graded = flag("graded", graded)
+    exponential = choice("exponential", exponential, ("general", "second_order"))
+    if shape is not None and (not isinstance(shape, tuple) or not all(
+            isinstance(s, (int, np.integer)) and not isinstance(s, (bool, np.bool_)) and s >= 0
+            for s in shape)):
+        raise ValueError(f"shape must be a tuple of non-negative integers (the batch shape), "
+                         f"got {shape!r}")
     A0 = A(t0 + 0.0 * (t1 - t0))
     if isinstance(A0, tuple):
         if shape is None:
@@ -268,7 +273,7 @@ def monodromy_rk4(A, h):
     if A.shape[-3] < 3 or A.shape[-3] % 2 == 0:
         raise ValueError(f"A must hold 2 N + 1 >= 3 samples (step ends and midpoints) along axis -3, "
                          f"got {A.shape[-3]}")
-    h = float(positive("h", h))
+    h = float(positive("h", scalar("h", h)))
     M, _ = rk4_step_maps(A[..., 0:-1:2, :, :], A[..., 1::2, :, :], A[..., 2::2, :, :], h)
     return compose(M)
 
@@ -287,10 +292,16 @@ def reversible_monodromy(Phi_half):
     if d == 2:
         u1, u2, du1, du2 = Phi[..., 0, 0], Phi[..., 0, 1], Phi[..., 1, 0], Phi[..., 1, 1]
         det = u1 * du2 - u2 * du1
+        if np.any(det == 0):
+            raise ValueError("Phi_half must be non-singular (a fundamental matrix), got det = 0")
         M00 = (u1 * du2 + u2 * du1) / det
         return _stack2(M00, 2 * u2 * du2 / det, 2 * u1 * du1 / det, M00)
     D = np.diag(np.r_[np.ones(d // 2), -np.ones(d - d // 2)])
-    return D @ np.linalg.solve(Phi, D @ Phi)
+    try:
+        return D @ np.linalg.solve(Phi, D @ Phi)
+    except np.linalg.LinAlgError:
+        raise ValueError("Phi_half must be non-singular (a fundamental matrix), got a singular "
+                         "matrix") from None
 
 
 def multipliers(M):

@@ -21,8 +21,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validate import finite, nonnegative, positive, scalar
-from .kinematics import SliderCrank, _check_broadcast, _rigid_motion
+from .._validate import broadcast, finite, nonnegative, positive, scalar
+from .kinematics import SliderCrank, _rigid_motion
 
 __all__ = ["pin_reactions", "axial_load_constant", "transverse_load_constant",
            "approximations", "axial_approximation_error", "best_Q"]
@@ -75,7 +75,7 @@ def pin_reactions(mech: SliderCrank, theta, omega, M3, M4, P=0.0):
     M3 = positive("M3", M3)
     M4 = nonnegative("M4", M4)
     P = finite("P", P)
-    _check_broadcast(theta=theta, omega=omega, M3=M3, M4=M4, P=P)
+    broadcast(theta=theta, omega=omega, M3=M3, M4=M4, P=P)
     return _reactions(mech.r, mech.L, theta, omega, M3, M4, P)
 
 
@@ -115,7 +115,7 @@ def approximations(theta, K, Q):
     theta = finite("theta", theta)
     K = finite("K", K)
     Q = finite("Q", Q)
-    _check_broadcast(theta=theta, K=K, Q=Q)
+    broadcast(theta=theta, K=K, Q=Q)
     return -K * np.cos(theta), -Q * np.sin(theta)
 
 
@@ -141,6 +141,7 @@ def axial_approximation_error(lam, mass_ratio, n_theta: int = 721):
     mass_ratio = positive("mass_ratio", mass_ratio)
     if isinstance(n_theta, bool) or not isinstance(n_theta, (int, np.integer)) or n_theta < 8:
         raise ValueError(f"n_theta must be an integer >= 8, got {n_theta!r}")
+    broadcast(lam=lam, mass_ratio=mass_ratio)
     lam, mass_ratio = np.broadcast_arrays(lam, mass_ratio)
     theta = np.linspace(0.0, 2 * np.pi, int(n_theta), endpoint=False)
     shape = lam.shape + (1,)

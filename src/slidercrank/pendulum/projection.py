@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validate import finite, nonnegative, positive, scalar
+from .._validate import broadcast, finite, nonnegative, positive, scalar
 from .model import check_model
 
 __all__ = ["modal_q1", "linear_response", "mode1_nonlinear_force", "NONLINEAR_TERMS"]
@@ -37,6 +37,7 @@ def modal_q1(model, x1, phi1):
     check_model(model)
     x1 = finite("x1", x1)
     phi1 = finite("phi1", phi1)
+    broadcast(x1=x1, phi1=phi1)
     X1, X2 = model.linear_modes().shapes[0]
     return (x1 - X2 * model.l * phi1) / (X1 - X2)
 

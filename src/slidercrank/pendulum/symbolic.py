@@ -14,6 +14,8 @@ import functools
 import numpy as np
 import sympy as sp
 
+from .._validate import flag
+
 __all__ = ["SYM", "lagrange_equations", "printed_equations", "averaged_lagrangian"]
 
 _t = sp.Symbol("t", real=True)
@@ -138,5 +140,4 @@ def _check_variant(gravity_sign, quartic_gravity):
     if isinstance(gravity_sign, (bool, np.bool_)) or not isinstance(
             gravity_sign, (int, float, np.integer, np.floating)) or gravity_sign not in (1, -1):
         raise ValueError(f"gravity_sign must be 1 or -1, got {gravity_sign!r}")
-    if not isinstance(quartic_gravity, (bool, np.bool_)):
-        raise ValueError(f"quartic_gravity must be True or False, got {quartic_gravity!r}")
+    quartic_gravity = flag("quartic_gravity", quartic_gravity)

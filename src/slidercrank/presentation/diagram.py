@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .._validate import flag
 from .plotting import COLORS, OKABE_ITO
 
 __all__ = ["slider_crank_diagram", "pendulum_diagram"]
@@ -204,8 +205,7 @@ def pendulum_diagram(l: float = 1.6, phi_deg: float = 25.0, x: float = 0.35, dam
         raise ValueError(f"phi_deg must satisfy 5 <= |phi_deg| <= 60, got {p!r}")
     if not 0.0 < x <= 1.0:
         raise ValueError(f"x must lie in (0, 1], got {x!r}")
-    if not isinstance(damper, bool):
-        raise ValueError(f"damper must be True or False, got {damper!r}")
+    damper = flag("damper", damper)
     from matplotlib.patches import Circle, Rectangle
 
     fig, ax = _new_axes(ax, (6.0, 4.2))

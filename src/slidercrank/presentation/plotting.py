@@ -13,6 +13,8 @@ import numpy as np
 import matplotlib.pyplot as plt
 import pandas as pd
 
+from .._validate import text
+
 __all__ = ["use_style", "STYLE", "COLORS", "OKABE_ITO", "FIGURE_DPI", "save_csv", "deg_axis", "reference_line",
            "tidy_log_axis", "DATA_DIR"]
 
@@ -121,8 +123,9 @@ def reference_line(ax, value, label: str, *, axis: str = "x", color: str | None 
     v = _finite_real(value, "value")
     if not isinstance(label, str) or not label.strip():
         raise ValueError(f"label must be a non-empty string, got {label!r}")
-    if axis not in ("x", "y"):
+    if not isinstance(axis, str) or axis not in ("x", "y"):
         raise ValueError(f"axis must be 'x' or 'y', got {axis!r}")
+    text("ls", ls)
     w = _finite_real(where, "where")
     if not 0.0 <= w <= 1.0:
         raise ValueError(f"where must lie in [0, 1], got {where!r}")
@@ -155,6 +158,9 @@ def save_csv(frame: pd.DataFrame, name: str, folder: str | Path | None = None) -
     The name must be a plain file stem (letters, digits, ``-``, ``_``). The path returned is a
     :class:`SavedPath`: a cell ending with ``save_csv(...)`` leaves no stray output.
     """
+    text("name", name)
+    if folder is not None and not isinstance(folder, (str, Path)):
+        raise ValueError(f"folder must be a path, got {folder!r}")
     if not name or not all(ch.isalnum() or ch in "-_" for ch in name):
         raise ValueError(f"name must be a plain file stem of letters, digits, '-' or '_', got {name!r}")
     if not isinstance(frame, pd.DataFrame):
@@ -168,6 +174,10 @@ def save_csv(frame: pd.DataFrame, name: str, folder: str | Path | None = None) -
 
 def deg_axis(ax, revolutions: float = 2.0, step: int = 90) -> None:
     """Label an x axis in crank degrees with ticks every ``step`` degrees."""
+    from matplotlib.axes import Axes
+
+    if not isinstance(ax, Axes):
+        raise ValueError(f"ax must be a matplotlib Axes, got {type(ax).__name__}")
     if not isinstance(revolutions, (int, float)) or isinstance(revolutions, bool) or not np.isfinite(revolutions) or revolutions <= 0:
         raise ValueError(f"revolutions must be a finite number > 0, got {revolutions!r}")
     if isinstance(step, bool) or not isinstance(step, int) or step <= 0:
@@ -193,7 +203,7 @@ def tidy_log_axis(ax, which: str = "both", numticks: int = 6) -> None:
 
     if not isinstance(ax, Axes):
         raise ValueError(f"ax must be a matplotlib Axes, got {type(ax).__name__}")
-    if which not in ("x", "y", "both"):
+    if not isinstance(which, str) or which not in ("x", "y", "both"):
         raise ValueError(f"which must be 'x', 'y' or 'both', got {which!r}")
     if isinstance(numticks, bool) or not isinstance(numticks, (int, np.integer)) or not 2 <= numticks <= 12:
         raise ValueError(f"numticks must be an integer from 2 to 12, got {numticks!r}")

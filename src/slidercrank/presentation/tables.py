@@ -25,6 +25,8 @@ from collections.abc import Callable, Mapping, Sequence
 import numpy as np
 import pandas as pd
 
+from .._validate import flag
+
 __all__ = ["table", "Table", "BADGES", "VERDICT_COLUMNS", "badge"]
 
 #: Columns rendered as badges unless ``badges=`` says otherwise.
@@ -134,6 +136,26 @@ def _fmt_number(v, digits: int) -> str:
     return f"{v:.{max(digits - 1, 0)}e}"
 
 
+def _names(what: str, value, non_empty: bool = False) -> list:
+    """A list of column names (a list, tuple, Index or 1-D array of strings), or a ValueError."""
+    kind = "a non-empty list" if non_empty else "a list"
+    if isinstance(value, str):
+        raise ValueError(f"{what} must be {kind} of column names, got the string {value!r}")
+    if not isinstance(value, (list, tuple, pd.Index, np.ndarray)) or np.ndim(value) != 1 \
+            or not all(isinstance(v, str) for v in value) or (non_empty and not len(value)):
+        raise ValueError(f"{what} must be {kind} of column names (strings), got {value!r}")
+    return list(value)
+
+
+def _mapping(what: str, value) -> dict:
+    """A mapping of column name to text (None: empty), or a ValueError."""
+    if value is None:
+        return {}
+    if not isinstance(value, Mapping):
+        raise ValueError(f"{what} must be a mapping of column name to text, got {value!r}")
+    return dict(value)
+
+
 def _check_columns(what: str, keys, frame_cols) -> None:
     missing = [k for k in keys if k not in frame_cols]
     if missing:
@@ -189,15 +211,13 @@ def table(frame: pd.DataFrame, *, columns: Sequence[str] | None = None,
     if frame.columns.has_duplicates:
         raise ValueError(f"frame has duplicate column names: {list(frame.columns[frame.columns.duplicated()])}")
     if columns is not None:
-        if isinstance(columns, str) or not len(columns):
-            raise ValueError(f"columns must be a non-empty list of column names, got {columns!r}")
+        columns = _names("columns", columns, non_empty=True)
         _check_columns("columns", columns, frame.columns)
         frame = frame[list(columns)]
     if frame.shape[1] == 0:
         raise ValueError("frame has no columns to show")
-    labels = dict(labels or {})
-    units = dict(units or {})
-    formats = dict(formats or {})
+    labels, units, formats = (_mapping("labels", labels), _mapping("units", units),
+                              _mapping("formats", formats))
     for what, mapping in (("labels", labels), ("units", units), ("formats", formats)):
         if not isinstance(mapping, dict):
             raise ValueError(f"{what} must be a mapping of column name to text")
@@ -210,11 +230,9 @@ def table(frame: pd.DataFrame, *, columns: Sequence[str] | None = None,
     if badges is None:
         badges = [c for c in VERDICT_COLUMNS if c in frame.columns]
     else:
-        if isinstance(badges, str):
-            raise ValueError(f"badges must be a list of column names, got the string {badges!r}")
+        badges = _names("badges", badges)
         _check_columns("badges", badges, frame.columns)
-    if isinstance(html_columns, str):
-        raise ValueError(f"html_columns must be a list of column names, got the string {html_columns!r}")
+    html_columns = _names("html_columns", html_columns)
     _check_columns("html_columns", html_columns, frame.columns)
     if collapse_after is not None and (isinstance(collapse_after, bool) or not isinstance(collapse_after, int)
                                        or collapse_after < 1):
@@ -223,10 +241,7 @@ def table(frame: pd.DataFrame, *, columns: Sequence[str] | None = None,
         raise ValueError(f"summary must be a non-empty string or None, got {summary!r}")
     if caption is not None and not isinstance(caption, str):
         raise ValueError(f"caption must be a string or None, got {caption!r}")
-    if not isinstance(sortable, bool):
-        raise ValueError(f"sortable must be True or False, got {sortable!r}")
-    if not isinstance(wide, bool):
-        raise ValueError(f"wide must be True or False, got {wide!r}")
+    sortable, wide = flag("sortable", sortable), flag("wide", wide)
 
     frame = frame.reset_index(drop=True)
     numeric = {c: pd.api.types.is_numeric_dtype(frame[c]) and not pd.api.types.is_bool_dtype(frame[c])

@@ -8,6 +8,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+from .._validate import choice, scalar, text
 from .published.record import Published
 
 __all__ = ["Row", "row_from_published", "COLUMNS", "KINDS", "VERDICTS"]
@@ -39,6 +40,9 @@ class Row:
     kind: str = "reproduction"
 
     def __post_init__(self):
+        for name in ("item", "seed", "source", "unit", "note", "section", "topic", "kind"):
+            text(name, getattr(self, name))
+        choice("seed", self.seed, ("Neubauer 1963", "Ansari & Khan 1986"))
         if self.kind not in KINDS:
             raise ValueError(f"Row {self.item!r}: kind must be one of {KINDS}, got {self.kind!r}")
         for name in ("published", "computed", "tolerance"):
@@ -78,6 +82,7 @@ def row_from_published(entry, computed: float, tolerance: float, note: str = "",
     """A :class:`Row` for a :class:`slidercrank.reproduction.published.Published` entry."""
     if not isinstance(entry, Published):
         raise ValueError(f"entry must be a slidercrank.reproduction.published.Published, got {type(entry).__name__}")
+    computed, tolerance = scalar("computed", computed), scalar("tolerance", tolerance)
     return Row(item=item or entry.description, seed=entry.seed, source=entry.source,
                published=float(entry.value), computed=float(computed), unit=entry.unit,
                tolerance=float(tolerance), note=note, section=section, kind=kind)

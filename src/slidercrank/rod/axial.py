@@ -33,8 +33,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._validate import finite, in_range, nonnegative, positive, scalar
-from ..mechanism.kinematics import SliderCrank, _check_broadcast, _rigid_motion, _rod_angle, check_crank
+from .._validate import broadcast, finite, in_range, nonnegative, positive, scalar
+from ..mechanism.kinematics import SliderCrank, _rigid_motion, _rod_angle, check_crank
 from ..mechanism.reactions import _reactions
 
 __all__ = ["AxialForceModel", "MODELS", "ALIASES", "NAMES", "resolve", "tension",
@@ -171,7 +171,7 @@ def tension(x, theta, Z, r, L, axial_force="exact"):
     mech = SliderCrank(r, L)
     x = mech._check_x(x)
     theta = finite("theta", theta)
-    _check_broadcast(x=x, theta=theta)
+    broadcast(x=x, theta=theta)
     if model.exact_pin_force and Z < mech.lam - 1e-12:
         raise ValueError(f"Z must be >= r/L = {mech.lam!r} (M4 >= 0) for the exact axial force, got {Z!r}")
     T0, T1, T2 = _coefficients(model, theta, Z, mech.r, mech.L)
@@ -212,7 +212,7 @@ def rigid_axial_force(x, theta, omega, r, L, M3, M4):
     mech = SliderCrank(r, L)
     x = mech._check_x(x)
     theta = finite("theta", theta)
-    _check_broadcast(x=x, theta=theta)
+    broadcast(x=x, theta=theta)
     omega = float(finite("omega", scalar("omega", omega)))
     M3 = float(positive("M3", scalar("M3", M3)))
     M4 = float(in_range("M4", scalar("M4", M4), lo=0.0))

@@ -45,7 +45,7 @@ import numpy as np
 import pandas as pd
 from scipy.linalg import lapack
 
-from .._validate import choice, finite, integer_at_least, positive, scalar
+from .._validate import broadcast, choice, finite, flag, integer_at_least, positive, scalar
 from ..mechanism.kinematics import check_crank, SliderCrank
 from . import axial as axial_models
 from . import beam
@@ -107,12 +107,7 @@ def tension(x, theta, Z, r, L, axial="thesis"):
     Z, r, L = (float(positive(n, scalar(n, v))) for n, v in (("Z", Z), ("r", r), ("L", L)))
     check_crank(r, L)
     name = _check_axial(axial, Z, r, L)
-    shapes = finite("x", x).shape, finite("theta", theta).shape
-    try:
-        np.broadcast_shapes(*shapes)
-    except ValueError:
-        raise ValueError(f"x and theta must broadcast together, got shapes {shapes[0]} and "
-                         f"{shapes[1]}") from None
+    broadcast(x=finite("x", x), theta=finite("theta", theta))
     return axial_models.tension(x, theta, Z, r, L, axial_force=name)
 
 
@@ -341,9 +336,7 @@ def solve_fem(S, Z, r, L, axial="thesis", elements=16, steps_per_rev=720, revolu
     N = integer_at_least("steps_per_rev", steps_per_rev, 8)
     revolutions = integer_at_least("revolutions", revolutions, 1)
     k = check_gyration(radius_of_gyration, L)
-    for name, flag in (("richardson", richardson), ("dense", dense)):
-        if not isinstance(flag, (bool, np.bool_)):
-            raise ValueError(f"{name} must be True or False, got {flag!r}")
+    richardson, dense = flag("richardson", richardson), flag("dense", dense)
     mats = fem_matrices(E, L)
     steps = N * revolutions
     theta, q, vm, am = _newmark(S, Z, r, L, axial, mats, k, steps, 2 * PI / N, dense)

@@ -29,7 +29,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._validate import choice, finite, integer_at_least
+from .._validate import choice, finite, flag, integer_at_least
 from ..mechanism.kinematics import _G, _rod_angle
 from . import axial as _axial
 from .model import RodProblem
@@ -235,8 +235,7 @@ def _check(problem, theta, axial_force, modes, damping, centripetal, quadrature)
     n = mode_numbers(modes)
     theta = np.array(finite("theta", theta), dtype=float)
     damping = choice("damping", damping, DAMPING)
-    if not isinstance(centripetal, (bool, np.bool_)):
-        raise ValueError(f"centripetal must be True or False, got {centripetal!r}")
+    centripetal = flag("centripetal", centripetal)
     nq = None if quadrature is None else integer_at_least("quadrature", quadrature, 2)
     return model, n, theta, damping, bool(centripetal), nq
 

@@ -6,8 +6,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validate import finite, positive
-from ..mechanism.kinematics import _check_broadcast, check_crank
+from .._validate import broadcast, finite, flag, positive
+from ..mechanism.kinematics import check_crank
 from .parameters import _out
 
 __all__ = ["rod_shortening", "piston_error"]
@@ -82,10 +82,9 @@ def piston_error(q, theta, r, L, n=1, exact=False):
     theta = finite("theta", theta)
     q = finite("q", q)
     r, L = check_crank(r, L)
-    _check_broadcast(q=q, theta=theta, r=r, L=L)
+    broadcast(q=q, theta=theta, r=r, L=L)
     n = _check_n(n)
-    if not isinstance(exact, (bool, np.bool_)):
-        raise ValueError(f"exact must be True or False, got {exact!r}")
+    exact = flag("exact", exact)
     dL = _shortening(q, L, n)
     s2 = np.sin(theta) ** 2
     if exact:

@@ -37,7 +37,7 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from .._validate import in_range, integer_at_least, positive, scalar
+from .._validate import flag, in_range, integer_at_least, positive, scalar
 from ..mechanism.kinematics import check_crank
 from ..cases import THESIS_ROD, NeubauerRod
 from ..numerics import peaks as _peaks
@@ -69,8 +69,7 @@ def _check(S, Z, r, L, axial_force, modes, eta, centripetal, steps):
     axial_force = _axial.resolve(axial_force).name
     modes = integer_at_least("modes", modes, 1)
     eta = float(in_range("eta", scalar("eta", eta), lo=0.0, hi=1.0, hi_open=True))
-    if not isinstance(centripetal, (bool, np.bool_)):
-        raise ValueError(f"centripetal must be True or False, got {centripetal!r}")
+    centripetal = flag("centripetal", centripetal)
     steps = integer_at_least("steps", steps, 16)
     return S, Z, r, L, axial_force, modes, eta, bool(centripetal), steps
 

@@ -54,7 +54,7 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from .._validate import finite, in_range, integer_at_least, nonnegative, positive, scalar
+from .._validate import finite, flag, in_range, integer_at_least, nonnegative, positive, scalar
 from ..floquet import core as _core
 from .zone_core import (AXIAL_FORCE_MODELS, PI, STEPS, _model, _rod, _sys, coefficients,
                         half_period, hill_edges, monodromy, spectral_radius, tongue_tip)
@@ -246,9 +246,7 @@ def unstable_intervals(Z, S_min, S_max, axial_force="thesis", modes=1, eta=0.0, 
     S_min, S_max = _window(S_min, S_max)
     eta = float(in_range("eta", scalar("eta", eta), 0.0, 1.0, hi_open=True))
     tol = float(nonnegative("tol", scalar("tol", tol)))
-    for name, flag in (("refine", refine), ("growth", growth)):
-        if not isinstance(flag, (bool, np.bool_)):
-            raise ValueError(f"{name} must be True or False, got {flag!r}")
+    refine, growth = flag("refine", refine), flag("growth", growth)
     if not growth and eta > 0:
         raise ValueError(f"growth=False needs eta = 0 (damped zones come from the growth), got eta = {eta!r}")
     if not refine and eta > 0:
@@ -422,8 +420,7 @@ def zone_edges_chart(Z_values, S_min, S_max, axial_force="thesis", modes=1, eta=
     if Zs.ndim != 1 or Zs.size == 0:
         raise ValueError(f"Z_values must be a non-empty 1-D array, got shape {Zs.shape}")
     eta = float(in_range("eta", scalar("eta", eta), 0.0, 1.0, hi_open=True))
-    if not isinstance(refine, (bool, np.bool_)):
-        raise ValueError(f"refine must be True or False, got {refine!r}")
+    refine = flag("refine", refine)
     frames = []
     for Z in Zs:
         f = unstable_intervals(float(Z), S_min, S_max, axial_force, modes, eta, r, L, tol,

@@ -19,6 +19,8 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
+from ..._validate import text
+
 __all__ = ["Claim", "verdict_of", "VERDICTS"]
 
 VERDICTS = ("reproduced", "partly", "not reproduced", "contradicted")
@@ -56,6 +58,7 @@ class Claim:
 
     def __post_init__(self):
         for name in ("seed", "claim", "source", "section", "topic", "pattern", "reason"):
+            text(name, getattr(self, name))
             if not str(getattr(self, name)).strip():
                 raise ValueError(f"Claim {self.claim!r}: {name} must not be empty")
         try:

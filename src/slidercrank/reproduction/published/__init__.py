@@ -32,14 +32,14 @@ def all_entries() -> list[Published]:
 
 
 def get(key: str) -> Published:
-    """The entry with this key; ``ValueError`` for a key that is not a non-empty string,
-    ``KeyError`` if no entry has it."""
+    """The entry with this key; ``ValueError`` for a key that is not a non-empty string or that
+    no entry has."""
     if not isinstance(key, str) or not key.strip():
         raise ValueError(f"key must be a non-empty string, got {key!r}")
     for e in all_entries():
         if e.key == key:
             return e
-    raise KeyError(f"no published entry {key!r}")
+    raise ValueError(f"key: no published entry {key!r}")
 
 
 def to_frame() -> pd.DataFrame:

@@ -4,6 +4,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from ..._validate import text
+
 __all__ = ["Published"]
 
 
@@ -39,6 +41,8 @@ class Published:
     readout: str = "printed"
 
     def __post_init__(self):
+        for name in ("key", "unit", "seed", "source", "description", "readout"):
+            text(name, getattr(self, name))
         if not isinstance(self.key, str) or not self.key.strip():
             raise ValueError(f"published entry key must be a non-empty string, got {self.key!r}")
         if isinstance(self.value, bool) or not isinstance(self.value, (int, float)) or not math.isfinite(self.value):
