@@ -29,16 +29,10 @@ MODULES = ["pendulum.model", "pendulum.symbolic", "pendulum.averaging", "pendulu
            "rod.design", "rod.modal", "rod.beam", "rod.linear", "rod.mathieu", "rod.multibody_long",
            "numerics.rk4", "pendulum.bifurcation", "pendulum.damped", "reproduction.scorecard",
            "numerics.peaks", "floquet.hill", "rod.galerkin", "rod.model", "presentation.diagram",
-           "presentation.glue", "floquet.core"]
-#: Modules fuzzed by the tool but not held to zero here yet, with the reason.
-NOT_YET = {
-    "presentation.cache": "folder of a wrong type: a bare TypeError from pathlib",
-    "presentation.plotting": "ax is not checked (AttributeError); file names and folders of a wrong type",
-    "presentation.tables": "columns, labels, units, formats, badges of a wrong type: bare TypeErrors",
-    "reproduction.claims": "text fields take NaN, None, booleans; pattern=None is a bare TypeError",
-    "reproduction.published": "text fields take NaN, None, booleans; an unknown key is a KeyError",
-    "reproduction.rows": "text fields take NaN, None, booleans; computed/tolerance bare TypeErrors",
-}
+           "presentation.glue", "floquet.core", "presentation.plotting", "presentation.tables",
+           "presentation.cache", "reproduction.claims", "reproduction.published", "reproduction.rows"]
+#: Modules fuzzed by the tool but not held to zero here yet, with the reason (none today).
+NOT_YET: dict = {}
 #: Holes found and not yet closed in their module (the fix is pending there): these exact cases
 #: are excluded from the module's check, every other case of the module must pass.  Once its
 #: module validates the value the test warns "closed, remove from PENDING": delete the entry.
@@ -46,17 +40,12 @@ PENDING = {
     "pendulum.damped": {("slidercrank.pendulum.damped.basins", "attractors", v)
                         for v in ("nan", "inf", "complex", "bool", "None")},
     "pendulum.bifurcation": {("slidercrank.pendulum.bifurcation.switch_branch", "side", "2-D array")},
-    "pendulum.projection": {("slidercrank.pendulum.projection.modal_q1", "x1", "shape"),
-                            ("slidercrank.pendulum.projection.modal_q1", "phi1", "shape")},
-    "floquet.core": (
-        {("slidercrank.floquet.core.monodromy", "graded", v)
-         for v in ("nan", "inf", "string", "complex", "2-D array")}
-        | {("slidercrank.floquet.core.monodromy", "shape", v)
-           for v in ("nan", "inf", "string", "complex", "bool", "2-D array")}
-        | {("slidercrank.floquet.core.monodromy", "exponential", "2-D array"),
-           ("slidercrank.floquet.core.monodromy_rk4", "h", "2-D array"),
-           ("slidercrank.floquet.core.monodromy_rk4", "h", "shape"),
-           ("slidercrank.floquet.core.reversible_monodromy", "Phi_half", "2-D array")}),
+    "presentation.cache": {("slidercrank.presentation.cache.cached", "folder", v)
+                           for v in ("nan", "inf", "complex", "bool", "2-D array")},
+    "reproduction.claims": {("slidercrank.reproduction.claims.claim.Claim", "topic", "string")},
+    "reproduction.published": {("slidercrank.reproduction.published.record.Published", "seed", "string")},
+    "reproduction.rows": {("slidercrank.reproduction.rows.Row", "topic", "string"),
+                          ("slidercrank.reproduction.rows.row_from_published", "item", "2-D array")},
 }
 #: Modules whose public names are only result data classes or re-exports: nothing to fuzz.
 NOTHING_TO_FUZZ = {"pendulum.averaging", "pendulum.periodic"}

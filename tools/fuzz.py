@@ -308,7 +308,7 @@ BAD = {"nan": float("nan"), "inf": float("inf"), "string": "not-a-value", "compl
 FREE_TEXT = {"label", "parameter"}
 #: The same, by function (a description of the method that produced a result).
 FREE_TEXT_IN = {"StabilityChart": {"method"}, "check_rk4_step": {"where", "remedy"},
-                "Claim": {"claim", "source", "section", "reason"},
+                "Claim": {"claim", "source", "section", "reason", "pattern"},   # any regex
                 "Published": {"key", "unit", "source", "description"},
                 "Row": {"item", "source", "unit", "note", "section"},
                 "row_from_published": {"item", "note", "section"},
