@@ -31,11 +31,6 @@ from .._validate import broadcast, crank_rod, finite, flag, positive, scalar
 __all__ = ["SliderCrank", "G_function", "check_crank"]
 
 
-#: The old private name of ``slidercrank._validate.broadcast``, still imported from here by
-#: the reactions, the rod shortening and the axial-force modules.
-_check_broadcast = broadcast
-
-
 def check_crank(r, L):
     """Validate crank and rod length: finite, positive and ``r < L`` (else the crank cannot turn
     fully and the mechanism locks); broadcasts over arrays.  The rule itself is
