@@ -11,7 +11,11 @@ Test functions (``P = d Phi_pi / d y0`` the half-period Jacobian of a symmetric 
 * symmetry-breaking pitchfork: ``H'`` has eigenvalue -1 (a multiplier of ``M`` through +1
   with an antisymmetric eigenvector), ``det(P - I) = 0``;
 * period doubling: a multiplier of ``M`` through -1, ``det(M + I) = 0``;
-* on an asymmetric orbit: fold ``det(M - I) = 0``, period doubling ``det(M + I) = 0``.
+* on an asymmetric orbit: fold ``det(M - I) = 0``, period doubling ``det(M + I) = 0``;
+  ``det(M - I)`` also vanishes at a *branch point*, where ``E = [M - I | dG/dw]`` drops to
+  rank 3 and two families cross with no turn in ``w`` (generic on the tilted families, which
+  are reversible); :func:`detect` tells the two apart by the rank of E and locates a branch
+  point by :func:`locate_branch_point` (the fold's augmented system is singular there).
 
 A sign change between two neighbouring orbits of a branch brackets a point.  It is located by
 Newton on the augmented system ``R(y0, w) = 0`` (the half-period symmetric residual
@@ -29,16 +33,23 @@ import numpy as np
 import pandas as pd
 
 from .._validate import integer_at_least, positive, scalar
-from . import _flow
+from . import _branch_point, _flow
 from .fullperiod import (Branch, PeriodicOrbit, _check_model, continue_branch,
                          _orbit_from_state, shoot)
 
-__all__ = ["Bifurcation", "test_functions", "locate", "detect", "switch_branch",
+__all__ = ["Bifurcation", "test_functions", "locate", "locate_branch_point", "detect",
+           "switch_branch",
            "symmetric_branches", "bifurcation_points", "symmetry_breaking_points",
            "two_parameter_locus", "shaken_pendulum_threshold", "KINDS"]
 
 KINDS = ("fold", "symmetry-breaking", "period-doubling")
+BRANCH_POINT = "branch-point"
 _SYMMETRIC_TOL = 1e-7
+#: sigma_4 / sigma_1 of the scaled ``[M - I | dG/dw]`` at the fold system's solution below
+#: which the zero of ``det(M - I)`` is tried as a branch point (rank 3).  On the tilted family
+#: at 500 lbf it is 9e-4 to 5e-2 at the three folds and 3e-6 to 1e-5 where the (singular) fold
+#: system stops near the two branch points (about 1e-15 at the branch points themselves)
+_RANK_TOL = 1e-4
 
 
 def test_functions(orbit) -> dict:
@@ -68,7 +79,7 @@ class Bifurcation:
     Attributes
     ----------
     kind : str
-        One of ``KINDS``.
+        One of ``KINDS``, or ``"branch-point"`` (:func:`locate_branch_point`).
     orbit : PeriodicOrbit
         The orbit at the point.
     null_vector : ndarray, shape (4,)
@@ -78,7 +89,8 @@ class Bifurcation:
         Located with the half-period (symmetric) residual.
     iterations : int
     g : float
-        Final bordered test function (0 at the point).
+        Final bordered test function (0 at the point; at a branch point the larger of its two
+        bordered functions).
     """
 
     kind: str
@@ -187,6 +199,58 @@ def locate(model, orbit, kind, tol=1e-12, maxiter=40, symmetric=None) -> Bifurca
                        f"{maxiter} iterations (|R| = {np.max(np.abs(R)):.3g}, g = {g:.3g})")
 
 
+def _scales(orbit):
+    sc = np.concatenate((np.abs(orbit.samples).max(axis=0), [orbit.omega]))
+    return np.maximum(sc, 1e-8 * sc.max())
+
+
+def locate_branch_point(model, orbit, tol=1e-12, maxiter=40) -> Bifurcation:
+    """Locate a branch point of the full-period orbits near ``orbit``: where
+    ``[M - I | dG/dw]`` has rank 3 (two families cross, ``det(M - I) = 0`` with no fold), by
+    Newton on the regular system of :mod:`slidercrank.pendulum._branch_point`.
+
+    Raises
+    ------
+    RuntimeError
+        If Newton does not converge, or converges to a point of the unfolded system with
+        ``beta != 0`` (a near-miss, not a branch point of the orbits themselves).
+    """
+    _check_model(model)
+    if not isinstance(orbit, PeriodicOrbit):
+        raise ValueError(f"orbit must be a PeriodicOrbit, got {type(orbit).__name__}")
+    tol = float(positive("tol", scalar("tol", tol)))
+    maxiter = integer_at_least("maxiter", maxiter, 1)
+    sc = _scales(orbit)
+    z, beta, it, null, g = _branch_point.solve(model, orbit.y0, orbit.omega, orbit.F0,
+                                               orbit.n_steps, sc, tol, maxiter)
+    if abs(beta) > 1e-9 * sc[:4].max():
+        raise RuntimeError(f"branch-point system near rf = {orbit.rf:.6g} converged with the "
+                           f"unfolding parameter beta = {beta:.3g} != 0: no branch point here")
+    o = _orbit_from_state(model, orbit.F0, z[4], z[:4], orbit.n_steps, it)
+    return Bifurcation(BRANCH_POINT, o, null, False, it, g)
+
+
+def _fold_or_branch_point(model, guess):
+    """A zero of ``det(M - I)`` on an asymmetric branch: the fold's augmented Newton, then the
+    rank of ``[M - I | dG/dw]`` at its solution decides; where it is (nearly) 3, or the fold
+    system does not settle, the point is located by :func:`locate_branch_point`."""
+    fold, fold_error = None, "rank 3 at the point"
+    try:
+        fold = locate(model, guess, "fold", symmetric=False)
+        o = fold.orbit
+        E = _branch_point.jacobian(model, o.y0, o.omega, o.F0, o.n_steps)[1]
+        if _branch_point.rank_ratio(E, _scales(o)) > _RANK_TOL:
+            return fold
+    except (RuntimeError, np.linalg.LinAlgError) as err:
+        fold_error = str(err)
+    try:
+        return locate_branch_point(model, guess)
+    except (RuntimeError, np.linalg.LinAlgError) as err:
+        if fold is not None:
+            return fold
+        raise RuntimeError(f"neither a fold ({fold_error}) nor a branch point ({err})") from err
+
+
 def _interpolate(model, a, b, ta, tb):
     s = ta / (ta - tb)
     y0 = a.y0 + s * (b.y0 - a.y0)
@@ -196,7 +260,9 @@ def _interpolate(model, a, b, ta, tb):
 
 def detect(model, branch) -> list:
     """Every sign change of a test function between neighbouring orbits of ``branch``,
-    located (:func:`locate`).
+    located (:func:`locate`; a zero of ``det(M - I)`` on an asymmetric branch where
+    ``[M - I | dG/dw]`` has rank 3 by :func:`locate_branch_point`).  Neighbours are compared
+    only when both are symmetric or both asymmetric (the test functions differ).
 
     Returns
     -------
@@ -210,14 +276,21 @@ def detect(model, branch) -> list:
     out = []
     tests = [test_functions(o) for o in branch.orbits]
     for i in range(len(tests) - 1):
+        sym = bool(np.isfinite(tests[i]["symmetry-breaking"]))
+        if sym != bool(np.isfinite(tests[i + 1]["symmetry-breaking"])):
+            # like with like: the fold test is det(P + I) on a symmetric orbit and det(M - I)
+            # on an asymmetric one; at the pitchfork that joins them det(M - I) = 0 exactly
+            continue
         for kind in KINDS:
             ta, tb = tests[i][kind], tests[i + 1][kind]
             if not (np.isfinite(ta) and np.isfinite(tb)) or np.sign(ta) == np.sign(tb):
                 continue
             guess = _interpolate(model, branch.orbits[i], branch.orbits[i + 1], ta, tb)
             try:
-                sym = bool(np.isfinite(tests[i]["symmetry-breaking"]))
-                out.append((locate(model, guess, kind, symmetric=sym), i))
+                if kind == "fold" and not sym:
+                    out.append((_fold_or_branch_point(model, guess), i))
+                else:
+                    out.append((locate(model, guess, kind, symmetric=sym), i))
             except (RuntimeError, np.linalg.LinAlgError) as err:
                 out.append((f"{kind} between rf = {branch.orbits[i].rf:.6g} and "
                             f"{branch.orbits[i + 1].rf:.6g} not located: {err}", i))
