@@ -44,8 +44,7 @@ PENDING = {
                            for v in ("nan", "inf", "complex", "bool", "2-D array")},
     "reproduction.claims": {("slidercrank.reproduction.claims.claim.Claim", "topic", "string")},
     "reproduction.published": {("slidercrank.reproduction.published.record.Published", "seed", "string")},
-    "reproduction.rows": {("slidercrank.reproduction.rows.Row", "topic", "string"),
-                          ("slidercrank.reproduction.rows.row_from_published", "item", "2-D array")},
+    "reproduction.rows": {("slidercrank.reproduction.rows.row_from_published", "item", "2-D array")},
 }
 #: Modules whose public names are only result data classes or re-exports: nothing to fuzz.
 NOTHING_TO_FUZZ = {"pendulum.averaging", "pendulum.periodic"}

@@ -310,7 +310,9 @@ FREE_TEXT = {"label", "parameter"}
 FREE_TEXT_IN = {"StabilityChart": {"method"}, "check_rk4_step": {"where", "remedy"},
                 "Claim": {"claim", "source", "section", "reason", "pattern"},   # any regex
                 "Published": {"key", "unit", "source", "description"},
-                "Row": {"item", "source", "unit", "note", "section"},
+                # a row's topic is a label that scorecard.build sets (rows.py cannot import the
+                # topic registry: the checks import rows)
+                "Row": {"item", "source", "unit", "note", "section", "topic"},
                 "row_from_published": {"item", "note", "section"},
                 # file and glue names, paths, captions (``folder`` too: any string is a path,
                 # so it is not tried: it would create a folder of that name)
