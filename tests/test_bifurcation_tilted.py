@@ -4,6 +4,8 @@ function along the 500 lbf tilted family is located; the two zeros of det(M - I)
 not turn are branch points (rank 3 of [M - I | dG/dw], a second family of non-reversible orbits
 crosses), not folds; the bracket at the birth of the 100 lbf family compared two different test
 functions and is not a bracket; and bad input."""
+import functools
+
 import numpy as np
 import pytest
 
@@ -16,6 +18,7 @@ M = paper_model()
 D = np.array([1.0, 1.0, -1.0, -1.0])
 
 
+@functools.lru_cache(maxsize=None)
 def _sb_point(F0, lo, hi):
     a = fp.shoot(M, F0, lo)
     b = fp.shoot(M, F0, hi, y0=a.y0)
