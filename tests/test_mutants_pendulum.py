@@ -138,3 +138,31 @@ def test_shaken_pendulum_criterion_is_dimensionless():
 def test_continue_branch_max_steps_is_named(max_steps):
     with pytest.raises(ValueError, match="max_steps must be an integer >= 1"):
         fp.continue_branch(M, fp.shoot(M, 100.0, 2.0), 1, max_steps=max_steps)
+
+
+# -- the odd harmonic balance of the free orbit against shooting -----------------------------------
+def test_free_balance_against_the_shot_free_orbit():
+    from slidercrank.pendulum import odd_balance
+    phi0 = 0.5
+    b = odd_balance.harmonic_balance_free(M, phi0, harmonics=9)
+    o = fp.free_orbit(M, phi0)
+    assert b.x.shape == b.phi.shape == (9,)
+    assert b.omega == pytest.approx(o.omega, rel=1e-8)
+    # at t = 0 every cosine is 1: the coefficient sums are the state where phi is at its extremum
+    assert np.sum(b.phi) == pytest.approx(phi0, rel=1e-10)
+    assert np.sum(b.x) == pytest.approx(o.samples[0, 0], rel=1e-6)
+    w, x, phi = b
+    np.testing.assert_array_equal(x, b.x)
+
+
+# -- basins: the frame of initial states and their labels -----------------------------------------
+def test_basins_frame_labels_follow_the_distance():
+    from slidercrank.pendulum import damped as dm
+    MD = dm.with_damping_ratio(M, 0.05)
+    o = fp.shoot(MD, 100.0, 0.5)
+    radius = 0.1
+    b = dm.basins(MD, 100.0, 0.5, [o], phi_range=(-0.3, 0.3), phidot_range=(-1.0, 1.0), n=3,
+                  periods=20, radius=radius)
+    assert list(b.columns) == ["phi0", "phidot0", "label", "distance"]
+    assert len(b) == 9 and np.all(b["distance"] >= 0)
+    np.testing.assert_array_equal(b["label"], np.where(b["distance"] < radius, 0, -1))

@@ -90,3 +90,58 @@ def test_newmark_phase_error_states_the_mode_limit(elements, modes, limit):
 def test_consistent_rod_names_the_wrong_type(rod, got):
     with pytest.raises(ValueError, match=rf"rod must be a NeubauerRod, got {got}$"):
         steady_state.consistent_rod(6.0, rod=rod)
+
+
+# -- the main peaks carry each case's own parameters ---------------------------------------------
+def test_modal_peaks_carry_each_case_parameters():
+    from slidercrank.rod import modal
+    Zs = np.array([[0.5], [1.5]])
+    res = modal.solve_mode(1, 0.2, Zs, 2.0, L, revolutions=1, dtheta_deg=1.0)
+    pk = res.peaks()
+    assert set(pk["case"]) == {0, 1}
+    for c, z in enumerate(Zs.ravel()):
+        rows = pk[pk["case"] == c]
+        assert np.all(rows["Z"] == z) and np.all(rows["S"] == 0.2) and np.all(rows["n"] == 1)
+    # the two cases differ: Z enters the response
+    assert not np.allclose(pk[pk.case == 0]["q"].values, pk[pk.case == 1]["q"].values)
+
+
+# -- app. C: the exact piston error is the difference of two exact piston positions ---------------
+def test_exact_piston_error_is_the_difference_of_piston_positions():
+    from slidercrank.rod import shortening
+    r, L_, q = 2.5, 12.0, 0.05
+    theta = np.linspace(0.0, np.pi, 7)
+    dL = shortening.rod_shortening(q, L_)
+    s2 = np.sin(theta) ** 2
+    x = lambda length: r * np.cos(theta) + np.sqrt(length**2 - r**2 * s2)  # noqa: E731
+    got = shortening.piston_error(q, theta, r, L_, exact=True)
+    np.testing.assert_allclose(got, x(L_) - x(L_ - dL), rtol=1e-9)
+    # to first order in Delta L: Delta L / sqrt(1 - (r/L)^2 sin^2 theta) (the docstring's claim)
+    np.testing.assert_allclose(got, dL / np.sqrt(1 - (r / L_) ** 2 * s2), rtol=2 * dL / L_)
+
+
+@pytest.mark.parametrize("kw, name", [(dict(r=np.array([2.0, 3.0])), "r"),
+                                      (dict(L=np.array([12.0, 13.0])), "L")])
+def test_piston_error_names_the_array_that_does_not_broadcast(kw, name):
+    from slidercrank.rod import shortening
+    args = dict(q=np.zeros(3), theta=np.zeros(3), r=2.0, L=12.0) | kw
+    with pytest.raises(ValueError, match=rf"\b{name}\b.*shape"):
+        shortening.piston_error(**args)
+
+
+# -- the speed sweep: its default grid and its resonance table --------------------------------------
+def test_speed_sweep_default_grid_and_resonance_speeds():
+    sw = steady_state.speed_sweep(1.5, 2.0, 12.0, modes=1)
+    # default: 100 speeds from a tenth of the static limit up to it
+    assert sw.fraction.size == 100 and sw.fraction[0] == pytest.approx(0.1) and sw.fraction[-1] == 1.0
+    res = sw.resonances
+    assert list(res.columns) == ["mode", "order", "S", "fraction"]
+    assert len(res) > 0 and np.all((res["fraction"] >= 0.1) & (res["fraction"] <= 1.0))
+    # a speed's parameter is S = (Z / pi^2) / nu^2 (speeds as fractions nu of the static limit)
+    np.testing.assert_allclose(res["S"], (1.5 / np.pi**2) / res["fraction"] ** 2, rtol=1e-10)
+
+
+@pytest.mark.parametrize("n", [0, 1.0, True])
+def test_tongue_tip_names_n(n):
+    with pytest.raises(ValueError, match="^n must be an integer >= 1"):
+        zones.tongue_tip(1, n=n)

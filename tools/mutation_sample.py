@@ -186,8 +186,10 @@ def sample(workdir: Path, seed: int, per_module: int, per_core: int, survivors_o
     population = defaultdict(int)
     for name in allr:
         population[module_of(name)] += 1
+    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True,
+                            text=True).stdout.strip()
     (workdir / "sample.json").write_text(json.dumps(
-        {"seed": seed, "per_module": per_module, "per_core": per_core,
+        {"commit": commit, "seed": seed, "per_module": per_module, "per_core": per_core,
          "population": dict(sorted(population.items())), "names": chosen}, indent=1))
     print(f"{len(allr)} mutants in {len(population)} modules; sampled {len(chosen)} (seed {seed})")
     return 0
@@ -253,6 +255,20 @@ def wilson(k: int, n: int, z: float = 1.959964) -> tuple[float, float]:
 KILLED = ("killed", "timeout")
 
 
+def _verified(workdir: Path) -> dict:
+    """Mutants a ``verify`` run killed (latest record per mutant): name -> the tests."""
+    out = {}
+    path = workdir / "verify.jsonl"
+    if path.exists():
+        for line in path.read_text().splitlines():
+            rec = json.loads(line)
+            if rec["exit"] != 0:
+                out[rec["name"]] = " ".join(rec["tests"])
+            else:
+                out.pop(rec["name"], None)
+    return out
+
+
 def score(workdir: Path, markdown: bool, recheck=None) -> int:
     meta = json.loads((workdir / "sample.json").read_text())
     status = results(workdir)
@@ -261,8 +277,9 @@ def score(workdir: Path, markdown: bool, recheck=None) -> int:
         again = results(recheck)
         status.update({n: "killed" for n, st in again.items() if st in KILLED and n in status})
     pop = meta["population"]
+    verified = _verified(workdir)
     per = defaultdict(lambda: [0, 0, 0])       # killed, run, sampled
-    survivors = []
+    survivors, later = [], []
     for name in meta["names"]:
         st = status.get(name, "not checked")
         row = per[module_of(name)]
@@ -272,6 +289,10 @@ def score(workdir: Path, markdown: bool, recheck=None) -> int:
         row[1] += 1
         if st in KILLED:
             row[0] += 1
+        elif name in verified:
+            row[0] += 1
+            status[name] = "killed by " + verified[name]
+            later.append((name, status[name]))
         else:
             survivors.append((name, st))
     rows = []
@@ -311,6 +332,10 @@ def score(workdir: Path, markdown: bool, recheck=None) -> int:
         print(("| **" + label + "** | " + f"{N} | {n} | {k} | {100 * k / max(n, 1):.1f} % | "
                f"{100 * lo:.0f}-{100 * hi:.0f} % |") if markdown else line)
     if not markdown:
+        print(f"snapshot {meta.get('commit', '?')}; {len(later)} survivors of the mutmut pass "
+              "killed by tests run on them afterwards (verify):")
+        for name, st in later:
+            print(f"  {name}: {st}")
         print(f"{len(survivors)} sampled survivors (seed {meta['seed']})")
         for name, st in survivors:
             print(f"  {name}: {st}")
