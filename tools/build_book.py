@@ -39,9 +39,9 @@ CACHE = BUILD / ".jupyter_cache"
 CONFIG = BUILD / "_config_book.yml"
 
 #: Pages in the order they are started: longest first (execution times of a clean build on the
-#: 2-core development machine); a page not listed here starts first (its time is unknown).
+#: 2-core development machine), the pages that only gather shared results last; a page not
+#: listed here starts first (its time is unknown).
 ORDER = [
-    "book/intro",               # computes the scorecard, shared by synthesis and scorecard
     "book/multibody",
     "book/pendulum_forced",
     "book/stability",
@@ -53,7 +53,10 @@ ORDER = [
     "book/modal_response",
     "book/elastic_rod",
     "book/related_work",
+    # last: they read what the chapters above computed (the accuracy study of multibody, every
+    # chapter's scorecard rows) from the build's shared cache
     "book/synthesis",
+    "book/intro",
     "book/scorecard",
 ]
 
