@@ -523,3 +523,40 @@ def test_rod_shapes_named(call, match):
     from slidercrank.rod import mathieu, modal
     with pytest.raises(ValueError, match=match):
         call(mathieu, modal)
+
+
+# -- huge finite values (``tools/fuzz.py --extreme``): a ValueError, not an overflow -----------
+def test_rk4_step_rule_far_outside_is_unstable_without_overflow():
+    from slidercrank.numerics.rk4 import step_ok
+    lam = np.array([1j, -1.0, -1.0 + 5j, 1e300j])
+    assert step_ok(1e300, lam).tolist() == [False, False, False, False]
+    assert step_ok(0.1, lam[:3]).tolist() == [True, True, True]
+    # the region's edge: stable just inside 2.96 on its farthest ray, not at 3 (beyond _OUTSIDE nothing)
+    from slidercrank.numerics.rk4 import MARGIN, amplification
+    assert abs(amplification(4.0 * 1j)) > 1 and not step_ok(4.0 * MARGIN, np.array([1j]))[0]
+
+
+@pytest.mark.parametrize("kw, match", [
+    (dict(h=1e300), "dtheta_deg = .* is beyond the RK4 stability limit"),
+    (dict(lam=np.array([1e300j])), "dtheta_deg = .* is beyond the RK4 stability limit"),
+    (dict(h=1e300, parameter="step"), "step = .* is beyond the RK4 stability limit"),
+])
+def test_check_rk4_step_huge(kw, match):
+    from slidercrank.numerics.rk4 import check_rk4_step
+    args = dict(h=0.01, lam=np.array([1j, -1j]))
+    args.update(kw)
+    with pytest.raises(ValueError, match=match):
+        check_rk4_step(**args)
+
+
+@pytest.mark.parametrize("kw, match", [
+    (dict(eta=1e300), r"eta = 1e\+300 and S = 0.2 give eigenvalues beyond floating point"),
+    (dict(S=1e300), "dtheta_deg = .* is beyond the RK4 stability limit"),
+    (dict(Z=1e300), "dtheta_deg = .* is beyond the RK4 stability limit"),
+])
+def test_modal_rk4_huge_case(kw, match):
+    from slidercrank.rod import modal
+    args = dict(n=1, S=0.2, Z=1.5, r=2.0, L=12.0, eta=0.05)
+    args.update(kw)
+    with pytest.raises(ValueError, match=match):
+        modal.solve_mode(**args)

@@ -1,6 +1,6 @@
 """Feed wrong values to every public callable and sort the outcomes.
 
-Usage: python tools/fuzz.py [--json OUT] [--timeout SECONDS] [module-prefix]
+Usage: python tools/fuzz.py [--json OUT] [--timeout SECONDS] [--extreme] [module-prefix]
 
 For each public callable of the package (the same list as ``tools/bad_input_coverage.py``:
 functions, constructors of data classes that validate their fields, and methods, bound to an
@@ -31,7 +31,9 @@ output discarded.  Outcomes:
 * ``broadcast``: a 2-D array or a 7-entry array accepted and a finite result returned: the
   vectorised functions broadcast over parameters on purpose, so this counts as good.
 
-The summary line counts cases by outcome; exit status 1 if any case is not good.
+``--extreme`` adds a huge finite value (1e300) for every parameter, to find overflows (``finite``:
+a finite result, good).  The summary line counts cases by outcome; exit status 1 if any case is
+not good.
 ``tests/test_fuzz.py`` is stricter: only a ValueError naming the parameter is good there.
 """
 from __future__ import annotations
@@ -301,6 +303,10 @@ def _line_residual(z, p):
     return z - p, np.eye(z.size), -np.ones(z.size)
 
 
+#: With ``--extreme`` (not in the tests): a finite but huge value, for overflow (a finite result
+#: counts as good, ``finite``; a non-finite one, an overflow error or a hang does not).
+EXTREME = 1e300
+
 BAD = {"nan": float("nan"), "inf": float("inf"), "string": "not-a-value", "complex": 1.0 + 1.0j,
        "bool": True, "2-D array": np.ones((2, 2, 2))}
 
@@ -486,7 +492,8 @@ def run(prefix="slidercrank", timeout=10.0):
                     with contextlib.redirect_stdout(io.StringIO()):
                         by_design = _nonfinite_paths(obj(**base))
                 outcome = "nonfinite" if paths - (by_design or set()) else (
-                    "broadcast" if label in ("2-D array", "shape") else "accepted")
+                    "broadcast" if label in ("2-D array", "shape") else
+                    "finite" if label == "huge" else "accepted")
                 msg = ""
             except _Timeout:
                 outcome, msg = "hang", f"> {timeout} s"
@@ -514,6 +521,9 @@ def main(argv):
         i = argv.index("--timeout")
         timeout = float(argv[i + 1])
         del argv[i:i + 2]
+    if "--extreme" in argv:
+        argv.remove("--extreme")
+        BAD["huge"] = EXTREME
     prefix = argv[0] if argv else "slidercrank"
     results = run(prefix, timeout)
     counts = {}

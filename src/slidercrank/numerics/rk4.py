@@ -30,6 +30,8 @@ RK4_LIMIT = 2.8
 #: Safety factor on the RK4 stability region (``RK4_LIMIT / (2 sqrt 2)``).
 MARGIN = RK4_LIMIT / (2.0 * np.sqrt(2.0))
 _TOL = 1e-12
+#: A radius outside RK4's stability region (whose farthest point from 0 is at |z| = 2.96).
+_OUTSIDE = 4.0
 #: RK4's stability region contains the closed left half-disk of this radius (its boundary comes
 #: closest to 0, at 2.6156, near arg z = 2.14; checked in the tests): steps with
 #: ``h |lam| < SAFE_RADIUS * MARGIN`` pass the rule without evaluating ``R``.
@@ -139,8 +141,13 @@ def step_ok(h, lam):
     """True per eigenvalue where the step ``h`` obeys the rule of the module docstring."""
     lam = np.asarray(lam, dtype=complex)
     grow = lam.real > 0
-    z = h * lam
-    stable = np.abs(amplification(z / MARGIN)) <= 1.0 + _TOL
+    with np.errstate(over="ignore", invalid="ignore"):   # a huge h lam: unstable, not an overflow
+        z = h * lam
+        w = z / MARGIN
+    # RK4's stability region lies inside |w| < 2.96: beyond _OUTSIDE the step is unstable, and
+    # R(w) is not evaluated there (it would overflow for a huge step or eigenvalue)
+    far = ~(np.abs(w) < _OUTSIDE)
+    stable = ~far & (np.abs(amplification(np.where(far, 0.0, w))) <= 1.0 + _TOL)
     return np.where(grow, np.abs(z) < RK4_LIMIT, stable)
 
 

@@ -471,12 +471,17 @@ def _check_rk4_step(case, theta, coef):
     ``-c/2 +- sqrt(c^2/4 - Omega^2)`` of every case at every step point and midpoint."""
     h = float(theta[1] - theta[0])
     w2, c, _ = (np.broadcast_to(a, case["S"].shape + coef[0].shape[-1:]) for a in coef)
-    # |lam| <= c/2 + sqrt(|c^2/4 - Omega^2|): inside the safe half-disk nothing more to check
-    if np.all(h * (0.5 * c + np.sqrt(np.abs(0.25 * c * c - w2))) < SAFE_RADIUS * MARGIN):
-        return
-    disc = np.sqrt((0.25 * c * c - w2).astype(complex))
-    lam = np.stack([-0.5 * c + disc, -0.5 * c - disc], axis=-1)
+    with np.errstate(over="ignore", invalid="ignore"):      # a huge damping: reported below
+        # |lam| <= c/2 + sqrt(|c^2/4 - Omega^2|): inside the safe half-disk nothing more to check
+        if np.all(h * (0.5 * c + np.sqrt(np.abs(0.25 * c * c - w2))) < SAFE_RADIUS * MARGIN):
+            return
+        disc = np.sqrt((0.25 * c * c - w2).astype(complex))
+        lam = np.stack([-0.5 * c + disc, -0.5 * c - disc], axis=-1)
     flat = lam.reshape(-1, lam.shape[-2] * 2)
+    if not np.all(np.isfinite(flat)):
+        i = int(np.argmax(~np.all(np.isfinite(flat), axis=-1)))
+        raise ValueError(f"eta = {float(np.ravel(case['eta'])[i]):g} and S = {float(np.ravel(case['S'])[i]):g} "
+                         f"give eigenvalues beyond floating point (mode n = {int(np.ravel(case['n'])[i])})")
     bad = ~np.all(step_ok(h, flat), axis=-1)
     if not np.any(bad):
         return
