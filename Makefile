@@ -64,13 +64,13 @@ clean:
 
 # Two clean builds must render identical text (every glued number, table and caption).
 reproducible: $(STAMP)
-	rm -rf _build && $(VENV)/bin/jupyter-book build . --all $(JB_FLAGS)
+	rm -rf _build && $(PY) tools/build_book.py $(JB_FLAGS)
 	$(PY) tools/glued_values.py _build/html > .repro-1.json
-	rm -rf _build && $(VENV)/bin/jupyter-book build . --all $(JB_FLAGS)
+	rm -rf _build && $(PY) tools/build_book.py $(JB_FLAGS)
 	$(PY) tools/glued_values.py _build/html > .repro-2.json
 	$(PY) tools/glued_values.py --compare .repro-1.json .repro-2.json
 
 # The book builds with no network once installed (loopback only, for the Jupyter kernel).
 offline: $(STAMP)
 	rm -rf _build
-	unshare -n sh -c 'ip link set lo up && $(VENV)/bin/jupyter-book build . --all $(JB_FLAGS)'
+	unshare -n sh -c 'ip link set lo up && $(PY) tools/build_book.py $(JB_FLAGS)'
