@@ -560,3 +560,22 @@ def test_modal_rk4_huge_case(kw, match):
     args.update(kw)
     with pytest.raises(ValueError, match=match):
         modal.solve_mode(**args)
+
+
+@pytest.mark.parametrize("call, match", [
+    (lambda: __import__("slidercrank.mechanism.kinematics", fromlist=["x"]).SliderCrank(2.0, 12.0)
+     .piston_acceleration(0.3, 1e300), r"omega too large: the computation overflows"),
+    (lambda: __import__("slidercrank.mechanism.kinematics", fromlist=["x"]).SliderCrank(2.0, 12.0)
+     .axial_acceleration(6.0, 0.3, 1e300), r"omega too large"),
+    (lambda: __import__("slidercrank.rod.mathieu", fromlist=["x"]).monodromy(1e300, 1.5),
+     r"S, Z, eta too large"),
+    (lambda: __import__("slidercrank.rod.mathieu", fromlist=["x"]).stability_chart([0.2], [1.5], eta=1e300),
+     r"S_values, Z_values, eta too large"),
+    (lambda: __import__("slidercrank.rod.beam", fromlist=["x"]).solve_beam(0.2, 1.5, 2.0, 1e300),
+     r"S, Z, r, L too large"),
+    (lambda: __import__("slidercrank.rod.linear", fromlist=["x"]).linear_response(0.2, 1.5, 2.0, 1e300),
+     r"S, Z, r, L too large"),
+])
+def test_huge_inputs_named(call, match):
+    with pytest.raises(ValueError, match=match):
+        call()

@@ -99,3 +99,29 @@ def test_crank_rod_shapes_named(r, L):
     from slidercrank._validate import crank_rod
     with pytest.raises(ValueError, match=r"r, L must broadcast together, got shapes r \("):
         crank_rod(r, L)
+
+
+# -- overflow_is_error ------------------------------------------------------------------------------
+@pytest.mark.parametrize("compute, inputs, match", [
+    (lambda: np.array(1e300) ** 2, dict(omega=1e300), r"omega too large: the computation overflows floating point \(omega = 1e\+300\)"),
+    (lambda: 1e300 ** 2, dict(L=1e300), r"L too large: .*\(L = 1e\+300\)"),
+    (lambda: np.cosh(np.array([1.0, 1e3])), dict(S=np.array([1.0, 1e3])), r"S too large: .*\(S = array of shape \(2,\)\)"),
+    (lambda: np.exp(np.array(800.0)) * 0.0, dict(S=1.0, Z=2.0), r"S, Z too large: .*\(S = 1.0, Z = 2.0\)"),
+])
+def test_overflow_is_error(compute, inputs, match):
+    from slidercrank._validate import overflow_is_error
+    with pytest.raises(ValueError, match=match):
+        with overflow_is_error(**inputs):
+            compute()
+
+
+def test_overflow_is_error_passes_results_and_inner_errstate():
+    from slidercrank._validate import overflow_is_error
+    with overflow_is_error(x=1.0):
+        y = np.exp(np.array(10.0))
+        with np.errstate(over="ignore"):      # an intended overflow keeps its own rule
+            z = np.exp(np.array(800.0))
+    assert y == pytest.approx(np.exp(10.0)) and np.isinf(z)
+    with pytest.raises(KeyError):              # other errors pass through unchanged
+        with overflow_is_error(x=1.0):
+            raise KeyError("x")

@@ -6,10 +6,12 @@ range, instead of producing a silent NaN curve.
 """
 from __future__ import annotations
 
+import contextlib
+
 import numpy as np
 
 __all__ = ["finite", "positive", "nonnegative", "in_range", "integer_at_least", "choice", "scalar", "crank_rod",
-           "broadcast", "flag", "text", "not_boolean"]
+           "broadcast", "flag", "text", "not_boolean", "overflow_is_error"]
 
 
 def _show(value) -> str:
@@ -164,6 +166,21 @@ def text(name: str, value) -> str:
         shown = _show(value) if isinstance(value, np.ndarray) else repr(value)
         raise ValueError(f"{name} must be a string, got {shown}")
     return value
+
+
+@contextlib.contextmanager
+def overflow_is_error(**inputs):
+    """Run the block with floating-point overflow raised, and report an overflow as a ValueError
+    naming the inputs whose size drives it, e.g. ``with overflow_is_error(omega=omega): ...``:
+    a huge but finite input must end neither in inf nor in numpy's bare overflow warning.
+    Blocks inside that set their own ``np.errstate`` (an intended overflow) keep it."""
+    try:
+        with np.errstate(over="raise"):
+            yield
+    except (FloatingPointError, OverflowError):
+        shown = ", ".join(f"{k} = {_show(v)}" for k, v in inputs.items())
+        raise ValueError(f"{', '.join(inputs)} too large: the computation overflows floating "
+                         f"point ({shown})") from None
 
 
 def crank_rod(r, L):

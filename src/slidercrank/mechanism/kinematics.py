@@ -26,7 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._validate import broadcast, crank_rod, finite, flag, positive, scalar
+from .._validate import broadcast, crank_rod, finite, flag, overflow_is_error, positive, scalar
 
 __all__ = ["SliderCrank", "G_function", "check_crank"]
 
@@ -159,7 +159,8 @@ class SliderCrank:
         theta = finite("theta", theta)
         omega = finite("omega", omega)
         broadcast(theta=theta, omega=omega)
-        return self.lam * omega**2 * G_function(theta, self.lam)
+        with overflow_is_error(omega=omega):
+            return self.lam * omega**2 * G_function(theta, self.lam)
 
     # -- piston -------------------------------------------------------------------
     def piston_position(self, theta, approx=False):
@@ -195,9 +196,10 @@ class SliderCrank:
         omega = finite("omega", omega)
         broadcast(theta=theta, omega=omega)
         flag("approx", approx)
-        if approx:
-            return -self.r * omega**2 * (np.cos(theta) + self.lam * np.cos(2 * theta))
-        return _rigid_motion(self.r, self.L, theta, omega)[4]
+        with overflow_is_error(omega=omega):
+            if approx:
+                return -self.r * omega**2 * (np.cos(theta) + self.lam * np.cos(2 * theta))
+            return _rigid_motion(self.r, self.L, theta, omega)[4]
 
     # -- rod points -----------------------------------------------------------------
     def axial_acceleration(self, x, theta, omega):
@@ -219,7 +221,8 @@ class SliderCrank:
         broadcast(x=x, theta=theta, omega=finite("omega", omega))
         phi = self.rod_angle(theta)
         phidot = self.rod_angular_velocity(theta, omega)
-        return -self.r * omega**2 * np.cos(theta + phi) - x * phidot**2
+        with overflow_is_error(omega=omega):
+            return -self.r * np.square(omega) * np.cos(theta + phi) - x * phidot**2
 
     def transverse_acceleration(self, x, theta, omega):
         """Rigid-body acceleration of the rod point at ``x`` along ``y``, ``beta`` (4a').
@@ -232,7 +235,8 @@ class SliderCrank:
         broadcast(x=x, theta=theta, omega=finite("omega", omega))
         phi = self.rod_angle(theta)
         phidd = self.rod_angular_acceleration(theta, omega)
-        return -self.r * omega**2 * np.sin(theta + phi) + x * phidd
+        with overflow_is_error(omega=omega):
+            return -self.r * np.square(omega) * np.sin(theta + phi) + x * phidd
 
     def _check_x(self, x):
         x = finite("x", x)

@@ -46,7 +46,8 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from .._validate import broadcast, choice, finite, integer_at_least, not_boolean, positive, scalar
+from .._validate import (broadcast, choice, finite, integer_at_least, not_boolean, overflow_is_error,
+                         positive, scalar)
 from ..mechanism.kinematics import SliderCrank
 from ..numerics.peaks import _peak_records
 from . import axial as _axial
@@ -360,7 +361,12 @@ def solve(problem, axial_force="thesis", scheme="converged", intervals=50, dthet
                   "axial_force")
 
 
-def _solve(p, equation, scheme, intervals, dtheta_deg, revolutions, modes, parameter):
+def _solve(p, *options):
+    with overflow_is_error(S=p.S, Z=p.Z, r=p.r, L=p.L):
+        return _solve_case(p, *options)
+
+
+def _solve_case(p, equation, scheme, intervals, dtheta_deg, revolutions, modes, parameter):
     S, Z, r, L = p.S, p.Z, p.r, p.L
     model = _axial.resolve(equation, parameter)
     scheme = choice("scheme", scheme, SCHEMES)

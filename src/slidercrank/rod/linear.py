@@ -23,7 +23,8 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from .._validate import choice, flag, in_range, integer_at_least, not_boolean, positive, scalar
+from .._validate import (choice, flag, in_range, integer_at_least, not_boolean, overflow_is_error,
+                         positive, scalar)
 from ..floquet import core as floquet
 from ..numerics.peaks import main_peaks
 from . import axial as _axial
@@ -224,7 +225,12 @@ def solve(problem, axial_force="exact", modes=3, centripetal=False, revolutions=
     return _linear_response(problem, model, axial_force, modes, centripetal, revolutions, nout)
 
 
-def _linear_response(p, model, name, modes, centripetal, revolutions, nout):
+def _linear_response(p, *options):
+    with overflow_is_error(S=p.S, Z=p.Z, r=p.r, L=p.L):
+        return _linear_case(p, *options)
+
+
+def _linear_case(p, model, name, modes, centripetal, revolutions, nout):
     S, Z, r, L = p.S, p.Z, p.r, p.L
     H = revolutions * 2 * PI / nout
     sub = _substeps(H, S, Z, r, L, model, modes, centripetal)
@@ -280,6 +286,11 @@ def floquet_multipliers(S, Z, r, L, axial_force="exact", modes=1, centripetal=Fa
     S_arr = positive("S", S)
     p = _problem(float(np.max(S_arr)), Z, r, L)
     model, m, centripetal, dtheta_deg = _options(axial_force, modes, centripetal, dtheta_deg)
+    with overflow_is_error(S=S, Z=p.Z, r=p.r, L=p.L):
+        return _multipliers(S_arr, p, model, m, centripetal, dtheta_deg)
+
+
+def _multipliers(S_arr, p, model, m, centripetal, dtheta_deg):
     nout = int(round(360.0 / dtheta_deg))
     sub = _substeps(2 * PI / nout, p.S, p.Z, p.r, p.L, model, m, centripetal)
     nsteps = nout * sub

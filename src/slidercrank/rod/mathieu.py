@@ -29,7 +29,7 @@ import numpy as np
 import pandas as pd
 
 from .._validate import (broadcast, choice, finite, integer_at_least, nonnegative, not_boolean,
-                         positive, scalar, text)
+                         overflow_is_error, positive, scalar, text)
 from ..floquet import core as floquet
 from .galerkin import _bending, _damping_diag, _modal_stiffness, _uniform
 from .model import _own_arrays
@@ -179,7 +179,8 @@ def half_period_solutions(S, Z, n=1, steps=STEPS):
     S, Z = _SZ(S, Z)
     n = _n(n)
     steps = integer_at_least("steps", steps, 8)
-    Phi = _half(S, Z, n, steps)
+    with overflow_is_error(S=S, Z=Z):
+        Phi = _half(S, Z, n, steps)
     return Phi[..., 0, 0], Phi[..., 1, 0], Phi[..., 0, 1], Phi[..., 1, 1]
 
 
@@ -220,7 +221,8 @@ def monodromy(S, Z, n=1, eta=0.0, damping="thesis", steps=STEPS):
     n = _n(n)
     damping = choice("damping", damping, DAMPING)
     steps = integer_at_least("steps", steps, 8)
-    return _monodromy(S, Z, n, eta, damping, steps)
+    with overflow_is_error(S=S, Z=Z, eta=eta):
+        return _monodromy(S, Z, n, eta, damping, steps)
 
 
 def floquet_multipliers(S, Z, n=1, eta=0.0, damping="thesis", steps=STEPS):
@@ -337,7 +339,8 @@ def stability_chart(S_values, Z_values, n=1, eta=0.0, damping="thesis", steps=ST
     damping = choice("damping", damping, DAMPING)
     steps = integer_at_least("steps", steps, 8)
     SS, ZZ, EE = np.broadcast_arrays(S[None, :], Z[:, None], eta)
-    M = _monodromy(SS, ZZ, n, EE, damping, steps)
+    with overflow_is_error(S_values=S, Z_values=Z, eta=eta):
+        M = _monodromy(SS, ZZ, n, EE, damping, steps)
     tr = M[..., 0, 0] + M[..., 1, 1]
     rho = floquet.spectral_radius(M)
     stable = rho < 1.0 if eta > 0 else np.abs(tr) < 2.0
@@ -364,7 +367,9 @@ def solve_ivp_multipliers(S, Z, n=1, eta=0.0, rtol=1e-12, atol=1e-14):
         c = _damping_diag(k, n, S, eta, False)
         return [y[1], -c * y[1] - k * y[0], y[3], -c * y[3] - k * y[2]]
 
-    sol = solve_ivp(rhs, (0.0, 2 * PI), [1.0, 0.0, 0.0, 1.0], method="DOP853", rtol=rtol, atol=atol)
+    with overflow_is_error(S=S, Z=Z, eta=eta):
+        sol = solve_ivp(rhs, (0.0, 2 * PI), [1.0, 0.0, 0.0, 1.0], method="DOP853", rtol=rtol,
+                        atol=atol)
     if not sol.success:
         raise RuntimeError(f"DOP853 did not reach theta = 2 pi for S = {S!r}, Z = {Z!r}: {sol.message}")
     M = np.array([[sol.y[0, -1], sol.y[2, -1]], [sol.y[1, -1], sol.y[3, -1]]])
