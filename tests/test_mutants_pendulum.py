@@ -166,3 +166,11 @@ def test_basins_frame_labels_follow_the_distance():
     assert list(b.columns) == ["phi0", "phidot0", "label", "distance"]
     assert len(b) == 9 and np.all(b["distance"] >= 0)
     np.testing.assert_array_equal(b["label"], np.where(b["distance"] < radius, 0, -1))
+
+
+def test_sweep_refuses_a_frequency_list_that_turns():
+    from slidercrank.pendulum import damped as dm
+    MD = dm.with_damping_ratio(M, 0.02)
+    for rf in ([1.0, 0.9, 1.1], [0.8, 0.8, 0.9], [1.2, 1.3, 1.25]):
+        with pytest.raises(ValueError, match="^rf must be strictly monotone"):
+            dm.sweep(MD, 100.0, rf)

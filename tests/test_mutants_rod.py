@@ -145,3 +145,54 @@ def test_speed_sweep_default_grid_and_resonance_speeds():
 def test_tongue_tip_names_n(n):
     with pytest.raises(ValueError, match="^n must be an integer >= 1"):
         zones.tongue_tip(1, n=n)
+
+
+# -- more errors that must name their parameter -------------------------------------------------------
+@pytest.mark.parametrize("Zbad", [-1.0, 0.0, np.array([1.0, 2.0])])
+def test_mass_ratio_names_Z(Zbad):
+    from slidercrank.rod import beam
+    with pytest.raises(ValueError, match="^Z must be"):
+        beam.mass_ratio(Zbad, 2.0, 12.0)
+
+
+@pytest.mark.parametrize("Lbad", [np.array([12.0, 13.0]), "x", np.nan])
+def test_solve_fem_names_L(Lbad):
+    from slidercrank.rod import fem
+    with pytest.raises(ValueError, match="^L must be"):
+        fem.solve_fem(0.2, 1.0, 2.0, Lbad, elements=4, steps_per_rev=90, revolutions=1)
+
+
+@pytest.mark.parametrize("xbad", [np.nan, np.inf, "a"])
+def test_fem_tension_names_x(xbad):
+    from slidercrank.rod import fem
+    with pytest.raises(ValueError, match="^x must be"):
+        fem.tension(xbad, 0.0, 1.0, 2.0, 12.0)
+
+
+# -- the centripetal option reaches the linear solver ---------------------------------------------------
+def test_linear_response_centripetal_term_changes_the_response():
+    from slidercrank.rod import linear
+    kw = dict(modes=1, revolutions=1, dtheta_deg=1.0)
+    a = linear.linear_response(0.2, 1.0, 2.0, 12.0, **kw)
+    b = linear.linear_response(0.2, 1.0, 2.0, 12.0, centripetal=True, **kw)
+    assert a.centripetal is False and b.centripetal is True
+    assert not np.allclose(a.midspan, b.midspan, rtol=1e-6, atol=0.0)
+
+
+# -- results keep the parameters they ran with -----------------------------------------------------
+def test_rayleigh_modal_sum_keeps_S():
+    m = rotary.modal_sum(0.2, 1.0, 2.0, 12.0, 0.3, modes=(1,), revolutions=1, dtheta_deg=1.0)
+    assert m.S == 0.2 and m.modes == (1,)
+
+
+# -- Hill's intervals are clipped to the window --------------------------------------------------------
+def test_hill_intervals_are_clipped_to_the_window():
+    from slidercrank.rod import zones_hill
+    full = zones_hill.unstable_intervals(Z, 1, 0.1, 0.2)
+    cut = zones_hill.unstable_intervals(Z, 1, 0.106, 0.11)       # inside zone 6 (0.10398-0.11246)
+    z6 = full[full.r == 6].iloc[0]
+    assert z6.S_lo < 0.106 and z6.S_hi > 0.11
+    row = cut[cut.r == 6].iloc[0]
+    assert row.S_lo == 0.106 and row.S_hi == 0.11
+    assert row.width == pytest.approx(0.004, rel=1e-12)
+    assert row.S_lo_full == pytest.approx(z6.S_lo, rel=1e-12) and row.S_hi_full == pytest.approx(z6.S_hi, rel=1e-12)
