@@ -33,7 +33,8 @@ import numpy as np
 import pandas as pd
 
 from .._validate import integer_at_least, positive, scalar
-from . import _branch_point, _flow
+from . import _branch_point, _flow, _locus
+from ._augmented import _g_only, _system
 from .fullperiod import (Branch, PeriodicOrbit, _check_model, continue_branch,
                          _orbit_from_state, shoot)
 
@@ -103,40 +104,6 @@ class Bifurcation:
     @property
     def rf(self) -> float:
         return self.orbit.rf
-
-
-def _bordered(A, b, c):
-    B = np.zeros((5, 5))
-    B[:4, :4], B[:4, 4], B[4, :4] = A, b, c
-    sol = np.linalg.solve(B, np.array([0, 0, 0, 0, 1.0]))
-    return sol[4], sol[:4]
-
-
-def _system(model, z, F0, kind, symmetric, b, c, n):
-    """``(R, dR/d(y0, w), dR/dF0, g, v)`` of the augmented system at ``z = (y0, w)``."""
-    y0, w = z[:4], z[4]
-    if symmetric:
-        Y = _flow.flow(model, y0, w, F0, n, n // 2)[-1]
-        S = Y[4:].reshape(4, 6)
-        R = Y[:4] + y0
-        J = S[:, :4] + np.eye(4)
-        A = S[:, :4] + (np.eye(4) if kind == "fold" else -np.eye(4))
-        if kind == "period-doubling":
-            A = S[:, :4] @ S[:, :4] + np.eye(4)
-    else:
-        Y = _flow.flow(model, y0, w, F0, n)[-1]
-        S = Y[4:].reshape(4, 6)
-        R = Y[:4] - y0
-        J = S[:, :4] - np.eye(4)
-        A = S[:, :4] + (np.eye(4) if kind == "period-doubling" else -np.eye(4))
-    if b is None:
-        return None, None, None, None, None, A
-    g, v = _bordered(A, b, c)
-    return R, np.column_stack((J, S[:, 4])), S[:, 5], g, v, A
-
-
-def _g_only(model, z, F0, kind, symmetric, b, c, n):
-    return _system(model, z, F0, kind, symmetric, b, c, n)[3]
 
 
 def locate(model, orbit, kind, tol=1e-12, maxiter=40, symmetric=None) -> Bifurcation:
@@ -414,25 +381,6 @@ def symmetry_breaking_points(model, F0, rf_max=10) -> pd.DataFrame:
                 "aw2_over_2gl"]]
 
 
-def _locus_residual(model, z, kind, b, c, n):
-    """Augmented system in ``z = (y0, w, ln F0)``: 5 residuals and their 5 x 6 Jacobian (NaN
-    for a Newton iterate outside 1e-6 < F0 < 1e6 or w <= 0, which the corrector rejects)."""
-    if not (-14 < z[5] < 14 and z[4] > 0):
-        return np.full(5, np.nan), np.full((5, 6), np.nan)
-    F0 = float(np.exp(z[5]))
-    R, JR, dF, g, _, _ = _system(model, z[:5], F0, kind, True, b, c, n)
-    sc = np.maximum(np.abs(z), 1e-3)
-    grad = np.empty(6)
-    for i in range(6):
-        e = np.zeros(6)
-        e[i] = 1e-6 * sc[i]
-        gp = _system(model, (z + e)[:5], float(np.exp(z[5] + e[5])), kind, True, b, c, n)[3]
-        gm = _system(model, (z - e)[:5], float(np.exp(z[5] - e[5])), kind, True, b, c, n)[3]
-        grad[i] = (gp - gm) / (2 * e[i])
-    J = np.vstack((np.column_stack((JR, dF * F0)), grad))
-    return np.concatenate((R, [g])), J
-
-
 def two_parameter_locus(model, point, F0_min, F0_max, h=0.05, max_steps=200) -> pd.DataFrame:
     """Follow a located fold or symmetry-breaking point of the symmetric family in
     ``(rf, F0)`` by pseudo-arclength continuation of the augmented system (unknowns ``y0, w,
@@ -456,64 +404,7 @@ def two_parameter_locus(model, point, F0_min, F0_max, h=0.05, max_steps=200) -> 
                          f"F0_min = {F0_min!r}, F0_max = {F0_max!r}")
     h = float(positive("h", scalar("h", h)))
     max_steps = integer_at_least("max_steps", max_steps, 1)
-    wL1 = float(model.linear_modes().frequencies[0])
-    o = point.orbit
-    z0 = np.concatenate((o.y0, [o.omega, np.log(o.F0)]))
-    *_, A0 = _system(model, z0[:5], o.F0, point.kind, True, None, None, o.n_steps)
-    U, _, Vt = np.linalg.svd(A0)
-    b, c = U[:, -1], Vt[-1]
-    rows, reasons = [], {}
-    for side in (-1, 1):
-        z, n = z0.copy(), o.n_steps
-        G, J = _locus_residual(model, z, point.kind, b, c, n)
-        t = np.linalg.svd(J)[2][-1]
-        t = t if np.sign(t[5]) == side else -t
-        pts, reason, step = [], f"max_steps = {max_steps} reached", h
-        for _ in range(max_steps):
-            ok = False
-            while step > 1e-4:
-                zp = z + step * t * np.maximum(np.abs(z), 1e-3)
-                zc = zp.copy()
-                n = _flow.steps_for(model, zp[4])
-                for _it in range(12):
-                    G, J = _locus_residual(model, zc, point.kind, b, c, n)
-                    if not np.all(np.isfinite(G)):
-                        break
-                    A = np.vstack((J, t / np.maximum(np.abs(z), 1e-3)))
-                    d = np.linalg.solve(A, -np.concatenate((G, [0.0 if _it else 0.0])))
-                    zc = zc + d
-                    if np.max(np.abs(d) / np.maximum(np.abs(zc), 1e-3)) < 1e-10:
-                        ok = True
-                        break
-                if ok:
-                    break
-                step /= 2
-            if not ok:
-                reason = f"Newton failed near F0 = {np.exp(z[5]):.4g}, rf = {z[4] / wL1:.5g}"
-                break
-            t_new = np.linalg.svd(J)[2][-1]
-            t = t_new if t_new @ t >= 0 else -t_new
-            z = zc
-            step = min(step * 1.5, h)
-            of = _orbit_from_state(model, float(np.exp(z[5])), z[4], z[:4], n)
-            pts.append(dict(F0=of.F0, rf=of.rf, phi1=of.phi1, x1=of.x1,
-                            aw2_over_2gl=(of.x1 * of.omega) ** 2 / (2 * model.g * model.l),
-                            kind=point.kind, side=side))
-            if not F0_min <= of.F0 <= F0_max:
-                reason = f"F0 = {of.F0:.4g} left [{F0_min:g}, {F0_max:g}]"
-                break
-            if not 0.05 < of.rf < 20:
-                reason = f"rf = {of.rf:.4g} left (0.05, 20)"
-                break
-        reasons["down" if side < 0 else "up"] = reason
-        rows += pts[::-1] if side < 0 else pts
-    mid = dict(F0=o.F0, rf=o.rf, phi1=o.phi1, x1=o.x1,
-               aw2_over_2gl=(o.x1 * o.omega) ** 2 / (2 * model.g * model.l), kind=point.kind, side=0)
-    k = sum(1 for r in rows if r["side"] < 0)
-    rows.insert(k, mid)
-    df = pd.DataFrame(rows, columns=["F0", "rf", "phi1", "x1", "aw2_over_2gl", "kind", "side"])
-    df.attrs["reasons"] = reasons
-    return df
+    return _locus.follow(model, point.orbit, point.kind, F0_min, F0_max, h, max_steps)
 
 
 def shaken_pendulum_threshold(model, F0) -> float:
