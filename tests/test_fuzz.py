@@ -87,6 +87,23 @@ def test_fuzz_module(module):
     assert elapsed < PER_MODULE, f"fuzzing {prefix} took {elapsed:.1f} s"
 
 
+#: Modules also clean for a huge finite value (``tools/fuzz.py --extreme``): an overflow is a
+#: ValueError naming the inputs there, never inf or numpy's bare warning.
+EXTREME_CLEAN = ["mechanism.kinematics", "numerics.rk4", "numerics.peaks", "rod.modal", "rod.beam",
+                 "rod.linear", "rod.mathieu"]
+
+
+@pytest.mark.parametrize("module", EXTREME_CLEAN)
+def test_fuzz_extreme(module):
+    results = [r for r in fuzz.run(f"slidercrank.{module}.", timeout=PER_CALL, extreme=True)
+               if r["value"] == "huge"]
+    assert results, f"no huge-value cases for {module}"
+    bad = [f"{r['outcome']} {r['function']}({r['param']}=huge): {r['message']}" for r in results
+           if r["outcome"] not in ("finite", "broadcast")
+           and (r["outcome"] != "ValueError" or r["param"] not in r["message"])]
+    assert not bad, "\n".join(bad)
+
+
 def test_every_module_fuzzed_or_listed():
     """A new module with public callables joins MODULES (or NOT_YET, saying why)."""
     listed = set(MODULES) | set(NOT_YET)

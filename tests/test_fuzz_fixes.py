@@ -579,3 +579,24 @@ def test_modal_rk4_huge_case(kw, match):
 def test_huge_inputs_named(call, match):
     with pytest.raises(ValueError, match=match):
         call()
+
+
+def test_rk4_limit_far_below_the_hint():
+    """The step limit is bracketed from above: for eigenvalues ~1e300 it is ~1e-300, not 0."""
+    from slidercrank.numerics.rk4 import max_stable_step, step_ok
+    lam = np.array([1e300j])
+    h = max_stable_step(lam, h_hint=0.01)
+    assert 0 < h < 1e-299 and step_ok(h, lam)[0] and not step_ok(1.01 * h, lam)[0]
+
+
+@pytest.mark.parametrize("kw, match", [
+    (dict(S=1e300), r"S = 1e\+300, Z = 1.5 with 3 modes need .* RK4 substeps"),
+    (dict(Z=1e300), r"S = 0.2, Z = 1e\+300 with 3 modes need"),
+    (dict(revolutions=1e300), r"revolutions = 1e\+300, dtheta_deg = 0.25 need .* RK4 steps"),
+])
+def test_linear_step_count_bounded(kw, match):
+    from slidercrank.rod import linear
+    args = dict(S=0.2, Z=1.5, r=2.0, L=12.0)
+    args.update(kw)
+    with pytest.raises(ValueError, match=match):
+        linear.linear_response(**args)

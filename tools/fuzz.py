@@ -364,7 +364,7 @@ def _finite_result(obj, depth=0) -> bool:
     return not _nonfinite_paths(obj, depth=depth)
 
 
-def cases_for(func, good):
+def cases_for(func, good, bad_values=None):
     sig = inspect.signature(func)
     params = [p for p in sig.parameters.values() if p.kind in (p.POSITIONAL_OR_KEYWORD, p.KEYWORD_ONLY)]
     base = {}
@@ -392,7 +392,7 @@ def cases_for(func, good):
         flag = (isinstance(p.default, bool) or isinstance(b, (bool, np.bool_))
                 or (isinstance(b, np.ndarray) and b.dtype.kind == "b")
                 or p.name in FLAGS_IN.get(fname, ()))
-        for label, bad in BAD.items():
+        for label, bad in (BAD if bad_values is None else bad_values).items():
             if label == "bool" and flag:
                 continue
             if label == "string" and (p.name in FREE_TEXT or p.name in FREE_TEXT_IN.get(fname, ())):
@@ -457,7 +457,7 @@ def _resolve(qual, good):
     return obj, ""
 
 
-def run(prefix="slidercrank", timeout=10.0):
+def run(prefix="slidercrank", timeout=10.0, extreme=False):
     good = good_values()
     results = []
     signal.signal(signal.SIGALRM, _alarm)
@@ -472,7 +472,7 @@ def run(prefix="slidercrank", timeout=10.0):
         if obj is None:
             results.append(dict(function=qual, param="", value="", outcome="skipped", message=why))
             continue
-        base, trials = cases_for(obj, good)
+        base, trials = cases_for(obj, good, dict(BAD, huge=EXTREME) if extreme else BAD)
         if base is None:
             why = "no admissible value for " + ", ".join(trials)
             if good.get("__unavailable__"):
@@ -521,11 +521,11 @@ def main(argv):
         i = argv.index("--timeout")
         timeout = float(argv[i + 1])
         del argv[i:i + 2]
-    if "--extreme" in argv:
+    extreme = "--extreme" in argv
+    if extreme:
         argv.remove("--extreme")
-        BAD["huge"] = EXTREME
     prefix = argv[0] if argv else "slidercrank"
-    results = run(prefix, timeout)
+    results = run(prefix, timeout, extreme=extreme)
     counts = {}
     for r in results:
         counts[r["outcome"]] = counts.get(r["outcome"], 0) + 1

@@ -190,9 +190,14 @@ def max_stable_step(lam, h_hint=None):
     big = float(np.max(np.abs(lam))) if lam.size else 0.0
     if big == 0.0:
         return float("inf")
-    lo, hi = 0.0, 4.0 / big if h_hint is None else float(h_hint)
+    hi = 4.0 / big if h_hint is None else float(h_hint)
     while np.all(step_ok(hi, lam)):
         hi *= 2.0
+    lo = hi / 2.0               # bracket from above: the limit may lie many octaves below h_hint
+    while not np.all(step_ok(lo, lam)):
+        hi, lo = lo, lo / 2.0
+        if lo == 0.0:
+            return 0.0
     for _ in range(80):
         mid = 0.5 * (lo + hi)
         if np.all(step_ok(mid, lam)):
@@ -242,4 +247,5 @@ def check_rk4_step(h, lam, parameter="dtheta_deg", to_parameter=np.degrees, wher
     at = f" for {where}" if where else ""
     raise ValueError(f"{parameter} = {to_parameter(h):.6g} is beyond the RK4 stability limit{at}: "
                      f"need {parameter} < {to_parameter(limit):.4g} (the RK4 step rule with damping "
-                     f"and the periodic stiffness: h Omega < {RK4_LIMIT} undamped); {remedy}")
+                     f"and the periodic stiffness: h Omega < {RK4_LIMIT} undamped; largest "
+                     f"eigenvalue |lam| = {float(np.max(np.abs(lam))):.4g}); {remedy}")

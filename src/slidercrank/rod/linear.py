@@ -39,6 +39,9 @@ NQ = 32
 #: Largest ``h Omega`` allowed in the RK4 integration (RK4 is stable up to 2.83; 0.5 keeps the
 #: highest Galerkin mode accurate to ~1e-4 per period).
 H_OMEGA_MAX = 0.5
+#: Most RK4 steps one call integrates (beyond it: a ValueError naming the case, not an array
+#: too large for memory).
+MAX_STEPS = 10**7
 
 
 @dataclass(frozen=True)
@@ -138,7 +141,17 @@ def _substeps(h, S, Z, r, L, axial_force, modes, centripetal):
     A, _ = _linear_coefficients(np.linspace(0, 2 * PI, 145), S, Z, r, L, axial_force, modes,
                                 centripetal)
     om = np.sqrt(max(float(np.max(np.linalg.eigvalsh(0.5 * (A + A.transpose(0, 2, 1))))), 0.0))
-    return max(1, int(np.ceil(h * om / H_OMEGA_MAX)))
+    need = h * om / H_OMEGA_MAX
+    if not need <= MAX_STEPS:
+        raise ValueError(f"S = {S!r}, Z = {Z!r} with {modes} modes need {need:.3g} RK4 substeps per "
+                         f"output step (h Omega <= {H_OMEGA_MAX}), more than {MAX_STEPS}")
+    return max(1, int(np.ceil(need)))
+
+
+def _check_steps(nsteps, **case):
+    if nsteps > MAX_STEPS:
+        shown = ", ".join(f"{k} = {v!r}" for k, v in case.items())
+        raise ValueError(f"{shown} need {nsteps} RK4 steps, more than {MAX_STEPS}")
 
 
 def _problem(S, Z, r, L):
@@ -152,6 +165,7 @@ def _steps(revolutions, dtheta_deg):
     """Validated revolutions and the number of output steps."""
     revolutions = float(positive("revolutions", scalar("revolutions", revolutions)))
     nout = int(round(revolutions * 360.0 / dtheta_deg))
+    _check_steps(nout, revolutions=revolutions, dtheta_deg=dtheta_deg)
     if nout < 1:
         raise ValueError(f"revolutions must cover at least one step of dtheta_deg = {dtheta_deg!r} "
                          f"deg, got {revolutions!r}")
@@ -235,6 +249,7 @@ def _linear_case(p, model, name, modes, centripetal, revolutions, nout):
     H = revolutions * 2 * PI / nout
     sub = _substeps(H, S, Z, r, L, model, modes, centripetal)
     nsteps = nout * sub
+    _check_steps(nsteps, revolutions=revolutions, S=S, Z=Z)
     h = H / sub
     half = np.arange(2 * nsteps + 1) * (h / 2)          # grid and midpoints for RK4
     A, F = _linear_coefficients(half, S, Z, r, L, model, modes, centripetal)
@@ -294,6 +309,7 @@ def _multipliers(S_arr, p, model, m, centripetal, dtheta_deg):
     nout = int(round(360.0 / dtheta_deg))
     sub = _substeps(2 * PI / nout, p.S, p.Z, p.r, p.L, model, m, centripetal)
     nsteps = nout * sub
+    _check_steps(nsteps, S=float(np.max(S_arr)), Z=p.Z)
     h = 2 * PI / nsteps
     half = np.arange(2 * nsteps + 1) * (h / 2)
     # the stiffness without the S term (S enters only the diagonal pi^4 j^4 S): at S = 0

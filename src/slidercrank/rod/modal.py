@@ -489,7 +489,8 @@ def _check_rk4_step(case, theta, coef):
     n = int(np.ravel(case["n"])[i])
     S = float(np.ravel(case["S"])[i])
     eta = float(np.ravel(case["eta"])[i])
-    where = f"mode n = {n} at S = {S:g}" + (f", eta = {eta:g}" if eta > 0 else "")
+    Z = float(np.ravel(case["Z"])[i])
+    where = f"mode n = {n} at S = {S:g}" + (f", eta = {eta:g}" if eta > 0 else "") + f", Z = {Z:g}"
     check_rk4_step(h, flat[i], where=where, remedy="use a smaller step or method='dop853'")
 
 
