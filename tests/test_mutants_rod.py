@@ -196,3 +196,34 @@ def test_hill_intervals_are_clipped_to_the_window():
     assert row.S_lo == 0.106 and row.S_hi == 0.11
     assert row.width == pytest.approx(0.004, rel=1e-12)
     assert row.S_lo_full == pytest.approx(z6.S_lo, rel=1e-12) and row.S_hi_full == pytest.approx(z6.S_hi, rel=1e-12)
+
+
+# -- the monodromy obeys Liouville's formula: det M = exp(-INT_0^2pi trace(C) dtheta) -----------
+def test_monodromy_default_is_undamped_and_liouville_holds_with_damping():
+    from slidercrank.rod import zone_core
+    S = np.array([0.08, 0.15, 0.3])
+    # default eta = 0: the undamped flow preserves volume
+    np.testing.assert_allclose(np.linalg.det(zone_core.monodromy(S, Z)), 1.0, atol=1e-9)
+    np.testing.assert_array_equal(zone_core.monodromy(S, Z), zone_core.monodromy(S, Z, eta=0.0))
+    for modes in (1, 2):
+        eta = 0.02
+        n = np.arange(1, modes + 1)
+        c = 2 * eta * np.pi**2 * np.sqrt(S)[:, None] * n**4          # damping of each mode
+        want = np.exp(-2 * np.pi * c.sum(axis=1))
+        got = np.linalg.det(zone_core.monodromy(S, Z, modes=modes, eta=eta))
+        np.testing.assert_allclose(got, want, rtol=1e-7)
+
+
+@pytest.mark.parametrize("bad", [np.array([0.5, 1.0]), [1.0, 2.0]])
+def test_window_and_damping_must_be_single_numbers(bad):
+    from slidercrank.rod import zone_core
+    with pytest.raises(ValueError, match="^S_max must be a single number"):
+        zone_core.hill_edges(Z, bad)
+    with pytest.raises(ValueError, match="^eta must be a single number"):
+        zones.unstable_intervals(Z, 0.1, 0.2, eta=bad)
+
+
+def test_speed_sweep_without_resonances_keeps_the_columns():
+    sw = steady_state.speed_sweep(1.5, 2.0, 12.0, fractions=[0.99, 1.0], modes=1)
+    assert len(sw.resonances) == 0
+    assert list(sw.resonances.columns) == ["mode", "order", "S", "fraction"]
