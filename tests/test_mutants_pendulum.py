@@ -174,3 +174,25 @@ def test_sweep_refuses_a_frequency_list_that_turns():
     for rf in ([1.0, 0.9, 1.1], [0.8, 0.8, 0.9], [1.2, 1.3, 1.25]):
         with pytest.raises(ValueError, match="^rf must be strictly monotone"):
             dm.sweep(MD, 100.0, rf)
+
+
+# -- a point Newton cannot locate is reported with the bracket it lies in ------------------------------
+def test_detect_reports_an_unlocated_point_with_its_bracket(monkeypatch):
+    from slidercrank.pendulum import bifurcation as bf
+    br = bf.symmetric_branches(M, 100.0, rf_max=4.0)[0]           # in-phase: folds, a pitchfork
+    found = bf.detect(M, br)
+    assert len(found) >= 2 and all(isinstance(p, bf.Bifurcation) for p, _ in found)
+
+    def fail(*args, **kwargs):
+        raise RuntimeError("Newton did not converge")
+    monkeypatch.setattr(bf, "locate", fail)
+    monkeypatch.setattr(bf, "_fold_or_branch_point", fail)
+    failed = bf.detect(M, br)
+    assert [i for _, i in failed] == [i for _, i in found]
+    for (msg, i), (p, _) in zip(failed, found):
+        lo, hi = br.orbits[i].rf, br.orbits[i + 1].rf
+        assert msg == (f"{p.kind} between rf = {lo:.6g} and {hi:.6g} not located: "
+                       "Newton did not converge")
+        # the located point is near its bracket (at a fold the branch turns back in rf, so it
+        # need not lie between the two neighbours' rf)
+        assert abs(p.rf - lo) < 0.05 and abs(p.rf - hi) < 0.05

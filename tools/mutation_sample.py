@@ -116,9 +116,8 @@ def _env(workdir: Path) -> dict:
     return env
 
 
-def prepare(workdir: Path, all_tests: bool = False) -> int:
-    """Copy the tree into ``workdir`` and generate every mutant (no test runs); with
-    ``all_tests`` the slow tests of :data:`DESELECT` stay in the selection (the recheck)."""
+def prepare(workdir: Path) -> int:
+    """Copy the tree into ``workdir`` and generate every mutant (no test runs)."""
     if workdir.exists():
         shutil.rmtree(workdir)
     workdir.mkdir(parents=True)
@@ -126,7 +125,7 @@ def prepare(workdir: Path, all_tests: bool = False) -> int:
     shutil.copytree(ROOT / "tests", workdir / "tests", ignore=shutil.ignore_patterns("__pycache__"))
     text = (ROOT / "pyproject.toml").read_text()
     tests = ", ".join(f'"{t}"' for t in TEST_SELECTION if (ROOT / t).exists())
-    deselect = "" if all_tests else ", ".join(f'"--deselect", "{t}"' for t in DESELECT)
+    deselect = ", ".join(f'"--deselect", "{t}"' for t in DESELECT)
     section = MUTMUT_SECTION.format(tests=tests, deselect=deselect)
     text, n = re.subn(r"(?ms)^\[tool\.mutmut\]\n.*?(?=^\[|\Z)", section + "\n", text)
     if n != 1:
@@ -174,15 +173,9 @@ def draw(names, seed: int, per_module: int, per_core: int) -> list[str]:
     return chosen
 
 
-def sample(workdir: Path, seed: int, per_module: int, per_core: int, survivors_of=None) -> int:
+def sample(workdir: Path, seed: int, per_module: int, per_core: int) -> int:
     allr = results(workdir)
     chosen = draw(allr, seed, per_module, per_core)
-    if survivors_of is not None:
-        # the recheck: the first pass's sampled survivors, run again with every unit test
-        first = json.loads((survivors_of / "sample.json").read_text())
-        done = results(survivors_of)
-        chosen = [n for n in first["names"] if done.get(n, "not checked") not in KILLED + ("not checked",)]
-        seed, per_module, per_core = first["seed"], first["per_module"], first["per_core"]
     population = defaultdict(int)
     for name in allr:
         population[module_of(name)] += 1
@@ -216,7 +209,7 @@ def run(workdir: Path, chunk: int) -> int:
 def verify(workdir: Path, names, tests) -> int:
     """Run each mutant in ``names`` against the pytest node ids / files ``tests`` (from the
     repository) directly, the way mutmut does (the trampolines read ``MUTANT_UNDER_TEST``), to
-    see whether new tests kill it before the recheck pass.  Prints ``killed`` / ``SURVIVED``."""
+    see whether tests written after the mutmut pass kill it.  Prints ``killed`` / ``SURVIVED``."""
     mdir = workdir / "mutants"
     for t in tests:
         src = ROOT / t.split("::")[0]
@@ -269,16 +262,25 @@ def _verified(workdir: Path) -> dict:
     return out
 
 
-def score(workdir: Path, markdown: bool, recheck=None) -> int:
-    meta = json.loads((workdir / "sample.json").read_text())
+def _equivalent(path) -> set:
+    """Mutant names marked equivalent in the survivors file (table rows ``| `name` | equivalent |``)."""
+    if path is None or not Path(path).exists():
+        return set()
+    pat = re.compile(r"^\|\s*`([^`]+__mutmut_\d+)`\s*\|\s*equivalent\b")
+    return {m.group(1) for m in map(pat.match, Path(path).read_text().splitlines()) if m}
+
+
+def score(workdir: Path, markdown: bool, equivalent=None, sample_file=None) -> int:
+    """Per module and per package: killed / run with the 95 % Wilson interval.  "killed" counts
+    mutmut's kills and the ``verify`` kills (tests run on a survivor afterwards), which are
+    also shown apart; mutants listed equivalent in ``equivalent`` are counted as survivors in
+    the score and their share is shown beside it."""
+    meta = json.loads(Path(sample_file or workdir / "sample.json").read_text())
     status = results(workdir)
-    if recheck is not None and (recheck / "sample.json").exists():
-        # a survivor of the fast selection that a slow unit test kills counts as killed
-        again = results(recheck)
-        status.update({n: "killed" for n, st in again.items() if st in KILLED and n in status})
     pop = meta["population"]
     verified = _verified(workdir)
-    per = defaultdict(lambda: [0, 0, 0])       # killed, run, sampled
+    equiv = _equivalent(equivalent)
+    per = defaultdict(lambda: [0, 0, 0, 0, 0])   # killed, run, sampled, killed by mutmut, equivalent
     survivors, later = [], []
     for name in meta["names"]:
         st = status.get(name, "not checked")
@@ -289,54 +291,56 @@ def score(workdir: Path, markdown: bool, recheck=None) -> int:
         row[1] += 1
         if st in KILLED:
             row[0] += 1
+            row[3] += 1
         elif name in verified:
             row[0] += 1
-            status[name] = "killed by " + verified[name]
-            later.append((name, status[name]))
+            later.append((name, "killed by " + verified[name]))
         else:
-            survivors.append((name, st))
-    rows = []
-    for pkg in ("slidercrank.rod", "slidercrank.pendulum", "slidercrank"):
-        mods = [m for m in sorted(pop) if m.startswith(pkg + ".") or pkg == "slidercrank"]
-        if pkg == "slidercrank":
-            mods = sorted(pop)
-        k = sum(per[m][0] for m in mods)
-        n = sum(per[m][1] for m in mods)
-        N = sum(pop[m] for m in mods)
-        # population-weighted (stratified) estimate and its normal-approximation interval
-        w = [(pop[m] / N, per[m][0] / per[m][1], per[m][1], pop[m]) for m in mods if per[m][1]]
-        cover = sum(x[0] for x in w)
-        est = sum(x[0] * x[1] for x in w) / cover if cover else float("nan")
-        var = sum((x[0] / cover) ** 2 * x[1] * (1 - x[1]) / x[2] * (1 - x[2] / x[3]) for x in w) if cover else 0
-        rows.append((pkg, k, n, N, est, math.sqrt(var)))
+            row[4] += name in equiv
+            survivors.append((name, st + (" (listed equivalent)" if name in equiv else "")))
     if markdown:
-        print("| module | mutants | run | killed | score | 95 % Wilson |")
-        print("|---|---:|---:|---:|---:|---|")
-    for m in sorted(pop):
-        k, n, s = per[m]
-        lo, hi = wilson(k, n)
-        sc = f"{100 * k / n:5.1f} %" if n else "  -  "
-        if markdown:
-            print(f"| `{m.removeprefix('slidercrank.')}` | {pop[m]} | {n} | {k} | {sc} | "
-                  f"{100 * lo:.0f}-{100 * hi:.0f} % |")
-        else:
+        print("| | mutants | sampled and run | killed by mutmut | killed, new tests included "
+              "| 95 % Wilson | weighted by module size | equivalent among the rest |")
+        print("|---|---:|---:|---:|---:|---|---|---:|")
+    else:
+        for m in sorted(pop):
+            k, n, s, km, eq = per[m]
+            lo, hi = wilson(k, n)
+            sc = f"{100 * k / n:5.1f} %" if n else "  -  "
             extra = f" ({s - n} sampled, not run)" if s > n else ""
             print(f"{m:<42s} {pop[m]:5d} mutants  {k:3d} / {n:3d} killed  {sc}  "
                   f"[{100 * lo:5.1f}, {100 * hi:5.1f}]{extra}")
-    for pkg, k, n, N, est, se in rows:
+    for pkg in ("slidercrank.rod", "slidercrank.pendulum", "slidercrank"):
+        mods = [m for m in sorted(pop) if pkg == "slidercrank" or m.startswith(pkg + ".")]
+        k, n, _, km, eq = (sum(per[m][i] for m in mods) for i in range(5))
+        N = sum(pop[m] for m in mods)
         lo, hi = wilson(k, n)
+        lo0, hi0 = wilson(km, n)
+        # the population estimate: each module's sampled score weighted by its mutant count
+        # (the sample gives every module the same size), normal-approximation 95 % half-width
+        w = [(pop[m] / N, per[m][0] / per[m][1], per[m][1], pop[m]) for m in mods if per[m][1]]
+        cover = sum(x[0] for x in w) or float("nan")
+        est = sum(x[0] * x[1] for x in w) / cover
+        half = 1.96 * math.sqrt(sum((x[0] / cover) ** 2 * x[1] * (1 - x[1]) / x[2]
+                                    * (1 - x[2] / x[3]) for x in w))
         label = "all" if pkg == "slidercrank" else pkg.removeprefix("slidercrank.") + "/"
-        line = (f"{label}: {N} mutants, {k} / {n} sampled killed = {100 * k / max(n, 1):.1f} % "
-                f"(Wilson 95 %: {100 * lo:.1f}-{100 * hi:.1f} %); weighted by module size "
-                f"{100 * est:.1f} % +- {196 * se:.1f}")
-        print(("| **" + label + "** | " + f"{N} | {n} | {k} | {100 * k / max(n, 1):.1f} % | "
-               f"{100 * lo:.0f}-{100 * hi:.0f} % |") if markdown else line)
+        if markdown:
+            print(f"| **{label}** | {N} | {n} | {km} ({100 * km / max(n, 1):.1f} %) | {k} "
+                  f"({100 * k / max(n, 1):.1f} %) | {100 * lo:.1f}-{100 * hi:.1f} % | "
+                  f"{100 * est:.1f} +- {100 * half:.1f} % | {eq} |")
+        else:
+            print(f"{label}: {N} mutants, sample {n}: mutmut killed {km} = "
+                  f"{100 * km / max(n, 1):.1f} % [{100 * lo0:.1f}, {100 * hi0:.1f}]; with the new "
+                  f"tests {k} = {100 * k / max(n, 1):.1f} % (Wilson 95 %: {100 * lo:.1f}-"
+                  f"{100 * hi:.1f} %), weighted by module size {100 * est:.1f} +- {100 * half:.1f} %; "
+                  f"{eq} of the {n - k} left listed equivalent")
     if not markdown:
-        print(f"snapshot {meta.get('commit', '?')}; {len(later)} survivors of the mutmut pass "
-              "killed by tests run on them afterwards (verify):")
+        print(f"snapshot {meta.get('commit', '?')}, seed {meta['seed']}, "
+              f"{meta['per_module']} per module, {meta['per_core']} per core module")
+        print(f"{len(later)} survivors of the mutmut pass killed by tests run on them afterwards:")
         for name, st in later:
             print(f"  {name}: {st}")
-        print(f"{len(survivors)} sampled survivors (seed {meta['seed']})")
+        print(f"{len(survivors)} sampled survivors")
         for name, st in survivors:
             print(f"  {name}: {st}")
     return 0
@@ -353,21 +357,20 @@ def main(argv=None) -> int:
     ap.add_argument("--per-core", type=int, default=20)
     ap.add_argument("--chunk", type=int, default=2000)
     ap.add_argument("--markdown", action="store_true")
-    ap.add_argument("--all-tests", action="store_true", help="prepare: keep the slow tests")
-    ap.add_argument("--survivors-of", type=Path, help="sample: the survivors of this workdir")
-    ap.add_argument("--recheck", type=Path, help="score: survivors rechecked in this workdir")
+    ap.add_argument("--sample", type=Path, help="score: this sample file instead of the workdir's")
+    ap.add_argument("--equivalent", type=Path, default=ROOT / "tests" / "mutation_survivors.md",
+                    help="score: the file listing the equivalent survivors")
     a = ap.parse_intermixed_args(argv)
     wd = a.workdir.resolve()
     if a.step == "prepare":
-        return prepare(wd, a.all_tests)
+        return prepare(wd)
     if a.step == "sample":
-        return sample(wd, a.seed, a.per_module, a.per_core,
-                      a.survivors_of.resolve() if a.survivors_of else None)
+        return sample(wd, a.seed, a.per_module, a.per_core)
     if a.step == "run":
         return run(wd, a.chunk)
     if a.step == "verify":
         return verify(wd, a.names, a.tests)
-    return score(wd, a.markdown, a.recheck.resolve() if a.recheck else None)
+    return score(wd, a.markdown, a.equivalent, a.sample)
 
 
 if __name__ == "__main__":
