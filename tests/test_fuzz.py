@@ -37,14 +37,8 @@ NOT_YET: dict = {}
 #: are excluded from the module's check, every other case of the module must pass.  Once its
 #: module validates the value the test warns "closed, remove from PENDING": delete the entry.
 PENDING = {
-    "pendulum.damped": {("slidercrank.pendulum.damped.basins", "attractors", v)
-                        for v in ("nan", "inf", "complex", "bool", "None")},
-    "pendulum.bifurcation": {("slidercrank.pendulum.bifurcation.switch_branch", "side", "2-D array")},
     "presentation.cache": {("slidercrank.presentation.cache.cached", "folder", v)
                            for v in ("nan", "inf", "complex", "bool", "2-D array")},
-    "reproduction.claims": {("slidercrank.reproduction.claims.claim.Claim", "topic", "string")},
-    "reproduction.published": {("slidercrank.reproduction.published.record.Published", "seed", "string")},
-    "reproduction.rows": {("slidercrank.reproduction.rows.row_from_published", "item", "2-D array")},
 }
 #: Modules whose public names are only result data classes or re-exports: nothing to fuzz.
 NOTHING_TO_FUZZ = {"pendulum.averaging", "pendulum.periodic"}

@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validate import broadcast, finite, nonnegative, positive, scalar
+from .._validate import broadcast, finite, integer_at_least, nonnegative, positive, scalar
 from .kinematics import SliderCrank, _rigid_motion
 
 __all__ = ["pin_reactions", "axial_load_constant", "transverse_load_constant",
@@ -139,8 +139,7 @@ def axial_approximation_error(lam, mass_ratio, n_theta: int = 721):
     if np.any((lam <= 0) | (lam >= 1)):
         raise ValueError(f"lam = r/L must lie in (0, 1), got {lam[(lam <= 0) | (lam >= 1)].ravel()[0]!r}")
     mass_ratio = positive("mass_ratio", mass_ratio)
-    if isinstance(n_theta, bool) or not isinstance(n_theta, (int, np.integer)) or n_theta < 8:
-        raise ValueError(f"n_theta must be an integer >= 8, got {n_theta!r}")
+    n_theta = integer_at_least("n_theta", n_theta, 8)
     broadcast(lam=lam, mass_ratio=mass_ratio)
     lam, mass_ratio = np.broadcast_arrays(lam, mass_ratio)
     theta = np.linspace(0.0, 2 * np.pi, int(n_theta), endpoint=False)
@@ -159,8 +158,7 @@ def best_Q(mech: SliderCrank, M3, M4, n_theta: int = 721):
 
     Returns ``Q / omega^2``; compare with ``M3 r / 3`` of :func:`transverse_load_constant`.
     """
-    if isinstance(n_theta, bool) or not isinstance(n_theta, (int, np.integer)) or n_theta < 8:
-        raise ValueError(f"n_theta must be an integer >= 8, got {n_theta!r}")
+    n_theta = integer_at_least("n_theta", n_theta, 8)
     M3, M4 = scalar("M3", M3), scalar("M4", M4)
     theta = np.linspace(0.0, 2 * np.pi, n_theta, endpoint=False)
     _, Ry, _ = pin_reactions(mech, theta, 1.0, M3, M4)

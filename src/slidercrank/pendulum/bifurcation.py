@@ -277,7 +277,8 @@ def switch_branch(model, point, side=1, rf_min=0.1, rf_max=12.0, max_steps=60, h
     if not isinstance(point, Bifurcation) or point.kind != "symmetry-breaking":
         raise ValueError("point must be a Bifurcation of kind 'symmetry-breaking', got "
                          f"{getattr(point, 'kind', type(point).__name__)!r}")
-    if isinstance(side, (bool, np.bool_)) or side not in (1, -1):
+    if (isinstance(side, (bool, np.bool_)) or not isinstance(side, (int, np.integer))
+            or side not in (1, -1)):
         raise ValueError(f"side must be +1 or -1, got {side!r}")
     t = np.concatenate((side * point.null_vector, [0.0]))
     return continue_branch(model, point.orbit, 1, rf_min=rf_min, rf_max=rf_max, h0=h0,

@@ -244,7 +244,8 @@ def basins(model, F0, rf, attractors, phi_range=(-2.0, 2.0), phidot_range=(-4.0,
     _check_model(model)
     F0 = float(positive("F0", scalar("F0", F0)))
     rf = float(positive("rf", scalar("rf", rf)))
-    if len(attractors) < 1 or not all(isinstance(a, PeriodicOrbit) for a in attractors):
+    if (not isinstance(attractors, (list, tuple)) or len(attractors) < 1
+            or not all(isinstance(a, PeriodicOrbit) for a in attractors)):
         raise ValueError("attractors must be a non-empty sequence of PeriodicOrbit")
     for a in attractors:
         if abs(a.rf - rf) > 1e-9 * rf or a.F0 != F0:

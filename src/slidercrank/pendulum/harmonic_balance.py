@@ -33,7 +33,7 @@ import pandas as pd
 import scipy.linalg
 import sympy as sp
 
-from .._validate import choice, finite, integer_at_least, positive, scalar
+from .._validate import choice, finite, flag, integer_at_least, positive, scalar
 from .ritz import SYM, AnsariKhanModel, _t, lagrange_equations
 
 __all__ = ["HBOrbit", "solve", "continue_hb", "hill_multipliers", "locate_hb",
@@ -252,8 +252,7 @@ def solve(model, F0, rf, harmonics=12, guess=None, tol=1e-12, maxiter=40,
             else finite("guess", guess).astype(float)
         if c.shape != (2 * (2 * H + 1),):
             raise ValueError(f"guess must have shape ({2 * (2 * H + 1)},), got {c.shape}")
-    if not isinstance(symmetric, (bool, np.bool_)):
-        raise ValueError(f"symmetric must be True or False, got {symmetric!r}")
+    symmetric = flag("symmetric", symmetric)
     idx = _odd_index(H) if symmetric else np.arange(c.size)
     if symmetric:
         c[_even_index(H)] = 0.0
@@ -336,8 +335,7 @@ def continue_hb(model, start, direction, rf_min=0.5, rf_max=10.0, h=0.05, max_st
             or direction not in (1, -1)):
         raise ValueError(f"direction must be +1 or -1, got {direction!r}")
     phi_bound = float(positive("phi_bound", scalar("phi_bound", phi_bound)))
-    if not isinstance(stability, (bool, np.bool_)):
-        raise ValueError(f"stability must be True or False, got {stability!r}")
+    stability = flag("stability", stability)
     rf_min = float(positive("rf_min", scalar("rf_min", rf_min)))
     rf_max = float(positive("rf_max", scalar("rf_max", rf_max)))
     if not rf_min <= start.rf <= rf_max:

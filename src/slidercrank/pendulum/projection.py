@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._validate import broadcast, finite, nonnegative, positive, scalar
+from .._validate import broadcast, finite, integer_at_least, nonnegative, positive, scalar
 from .model import check_model
 
 __all__ = ["modal_q1", "linear_response", "mode1_nonlinear_force", "NONLINEAR_TERMS"]
@@ -105,8 +105,7 @@ def mode1_nonlinear_force(model, q1, q2, omega, terms=NONLINEAR_TERMS, n_time=25
     unknown = [t for t in terms if not isinstance(t, str) or t not in NONLINEAR_TERMS]
     if unknown or not terms:
         raise ValueError(f"terms must be a non-empty selection of {list(NONLINEAR_TERMS)!r}, got {terms!r}")
-    if isinstance(n_time, bool) or not isinstance(n_time, (int, np.integer)) or n_time < 16:
-        raise ValueError(f"n_time must be an integer >= 16, got {n_time!r}")
+    n_time = integer_at_least("n_time", n_time, 16)
     X1, X2 = model.linear_modes().shapes[0]
     tau = (np.arange(n_time) + 0.5) * 2 * np.pi / n_time
     s = np.sin(tau)

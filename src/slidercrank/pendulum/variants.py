@@ -26,7 +26,7 @@ import numpy as np
 import pandas as pd
 from scipy.special import j0, j1
 
-from .._validate import in_range, nonnegative, positive, scalar
+from .._validate import in_range, integer_at_least, nonnegative, positive, scalar
 from .averaging import _coefficients, _ro
 from .model import check_model
 
@@ -220,8 +220,7 @@ def variant_amplitudes(model, F0, rf, method, n_scan=600) -> np.ndarray:
     F0 = float(positive("F0", scalar("F0", F0)))
     rf = float(positive("rf", scalar("rf", rf)))
     _check_method(method)
-    if isinstance(n_scan, bool) or not isinstance(n_scan, (int, np.integer)) or n_scan < 50:
-        raise ValueError(f"n_scan must be an integer >= 50, got {n_scan!r}")
+    n_scan = integer_at_least("n_scan", n_scan, 50)
     w1 = model.linear_modes().frequencies[0]
 
     def f(b):

@@ -83,6 +83,6 @@ def row_from_published(entry, computed: float, tolerance: float, note: str = "",
     if not isinstance(entry, Published):
         raise ValueError(f"entry must be a slidercrank.reproduction.published.Published, got {type(entry).__name__}")
     computed, tolerance = scalar("computed", computed), scalar("tolerance", tolerance)
-    return Row(item=item or entry.description, seed=entry.seed, source=entry.source,
+    return Row(item=entry.description if item is None else text("item", item), seed=entry.seed, source=entry.source,
                published=float(entry.value), computed=float(computed), unit=entry.unit,
                tolerance=float(tolerance), note=note, section=section, kind=kind)

@@ -19,7 +19,8 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from ..._validate import text
+from ..._validate import choice, text
+from .. import checks
 
 __all__ = ["Claim", "verdict_of", "VERDICTS"]
 
@@ -61,6 +62,7 @@ class Claim:
             text(name, getattr(self, name))
             if not str(getattr(self, name)).strip():
                 raise ValueError(f"Claim {self.claim!r}: {name} must not be empty")
+        choice("topic", self.topic, tuple(checks.TOPICS))
         try:
             re.compile(self.pattern)
         except re.error as err:

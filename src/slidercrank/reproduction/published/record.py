@@ -4,7 +4,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from ..._validate import text
+from ..._validate import choice, text
 
 __all__ = ["Published"]
 
@@ -43,6 +43,7 @@ class Published:
     def __post_init__(self):
         for name in ("key", "unit", "seed", "source", "description", "readout"):
             text(name, getattr(self, name))
+        choice("seed", self.seed, ("Neubauer 1963", "Ansari & Khan 1986"))
         if not isinstance(self.key, str) or not self.key.strip():
             raise ValueError(f"published entry key must be a non-empty string, got {self.key!r}")
         if isinstance(self.value, bool) or not isinstance(self.value, (int, float)) or not math.isfinite(self.value):
