@@ -89,18 +89,24 @@ def notebooks() -> list[Path]:
     return [ROOT / (f + ".md") for f in pages]
 
 
-def execute(path: str, timeout: int) -> tuple[str, float, str | None, str | None]:
-    """Execute one page as myst-nb does (kernel in its folder); return (path, seconds, nb, error)."""
+def execute(path: str, timeout: int) -> tuple[str, float, float, str | None, str | None]:
+    """Execute one page as myst-nb does (kernel in its folder); return (path, wall seconds, CPU
+    seconds of the kernel, notebook, error)."""
     import nbformat
     from jupyter_cache.executors.utils import single_nb_execution
 
     p = Path(path)
     nb = read_notebook(p)
+    before = os.times()
     result = single_nb_execution(nb, cwd=str(p.parent), timeout=timeout, allow_errors=False,
                                  meta_override=True)
+    after = os.times()
+    # the kernel is a child of this worker, waited for at shutdown: its CPU time, independent of
+    # what else the machine runs (the wall time is not)
+    cpu = (after.children_user - before.children_user) + (after.children_system - before.children_system)
     if result.err is not None:
-        return path, result.time, None, result.exc_string or repr(result.err)
-    return path, result.time, nbformat.writes(nb), None
+        return path, result.time, cpu, None, result.exc_string or repr(result.err)
+    return path, result.time, cpu, nbformat.writes(nb), None
 
 
 def write_config() -> None:
@@ -156,13 +162,14 @@ def main(argv: list[str]) -> int:
     pages = notebooks()
     t0 = time.perf_counter()
     times: dict[str, float] = {}
+    cpus: dict[str, float] = {}
     failed = []
     print(f"build_book: executing {len(pages)} notebooks, {jobs} at a time", flush=True)
     with ProcessPoolExecutor(max_workers=jobs) as pool:
         futures = [pool.submit(execute, str(p), timeout) for p in pages]
         for fut in as_completed(futures):
             try:
-                path, secs, text, err = fut.result()
+                path, secs, cpu, text, err = fut.result()
             except Exception:                      # the executor itself broke
                 failed.append(("?", traceback.format_exc()))
                 continue
@@ -172,20 +179,22 @@ def main(argv: list[str]) -> int:
                 print(f"  FAILED {rel} after {secs:.1f} s", flush=True)
                 continue
             times[rel] = secs
+            cpus[rel] = cpu
             nb = nbformat.reads(text, as_version=4)
             cache.cache_notebook_bundle(CacheBundleIn(nb, path, data={"execution_seconds": secs}),
                                         check_validity=False, overwrite=True)
-            print(f"  {secs:6.1f} s  {rel}  (at {time.perf_counter() - t0:.0f} s)", flush=True)
+            print(f"  {secs:6.1f} s  {rel}  (kernel CPU {cpu:.1f} s; at {time.perf_counter() - t0:.0f} s)",
+                  flush=True)
     wall = time.perf_counter() - t0
     for rel, err in failed:
         print(f"\n--- {rel} raised ---\n{err}")
     if failed:
         print(f"build_book: {len(failed)} notebook(s) failed; the book is not built")
         return 1
-    print(f"build_book: notebooks {sum(times.values()):.1f} s of kernel time in {wall:.1f} s wall",
-          flush=True)
+    print(f"build_book: notebooks {sum(times.values()):.1f} s of kernel time"
+          f" ({sum(cpus.values()):.1f} s CPU) in {wall:.1f} s wall", flush=True)
     (BUILD / "notebook_times.json").write_text(json.dumps({"wall_s": wall, "jobs": jobs,
-                                                           "pages": times}, indent=1))
+                                                           "pages": times, "cpu_s": cpus}, indent=1))
 
     write_config()
     # jupyter-book's command line has no -j: run it with its build_sphinx given jobs=N, so Sphinx
@@ -194,6 +203,7 @@ def main(argv: list[str]) -> int:
            "build", str(ROOT), "--all", "--config", str(CONFIG), *flags]
     print(" ".join(cmd), flush=True)
     t1 = time.perf_counter()
+    c1 = os.times()
     import subprocess
 
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
@@ -202,8 +212,10 @@ def main(argv: list[str]) -> int:
         sys.stdout.write(line)
         hits += "Using cached notebook" in line
     rc = proc.wait()
-    print(f"build_book: Sphinx {time.perf_counter() - t1:.1f} s; total {time.perf_counter() - t0:.1f} s",
-          flush=True)
+    c2 = os.times()
+    sphinx_cpu = (c2.children_user - c1.children_user) + (c2.children_system - c1.children_system)
+    print(f"build_book: Sphinx {time.perf_counter() - t1:.1f} s ({sphinx_cpu:.1f} s CPU);"
+          f" total {time.perf_counter() - t0:.1f} s", flush=True)
     if rc != 0:
         return rc
     # every page must have come from step 1: a miss means Sphinx executed it again, serially
