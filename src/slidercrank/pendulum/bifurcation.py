@@ -418,7 +418,7 @@ def shaken_pendulum_threshold(model, F0) -> float:
     -------
     float
         The first ``rf`` in ``[1.2, 0.999 wL2 / wL1]`` where ``a w`` reaches ``sqrt(2 g l)``
-        (NaN when it stays below).
+        (NaN when it stays below; a ValueError naming ``F0`` when it is above at ``rf = 1.2``).
     """
     from scipy.optimize import brentq
     _check_model(model)
@@ -436,6 +436,10 @@ def shaken_pendulum_threshold(model, F0) -> float:
     # bracketed on a fine grid from rf = 1.2, then located by brentq
     grid = np.geomspace(1.2, 0.999 * wL2 / wL1, 400)
     vals = np.array([f(r) for r in grid])
+    if vals[0] >= 0:
+        raise ValueError(f"F0 = {F0!r}: the linear piston motion is above the limit "
+                         f"(a w)^2 = 2 g l already at rf = 1.2 (the threshold is not above the "
+                         f"pendulum resonance)")
     up = np.nonzero((vals[:-1] < 0) & (vals[1:] >= 0))[0]
     if up.size == 0:
         return float("nan")

@@ -83,6 +83,18 @@ class Budget:
 DEFAULT_BUDGET = Budget()
 
 
+#: Most periods one call integrates (a longer run is a loop of calls, each with its budget).
+MAX_PERIODS = 1.0e4
+
+
+def _check_periods(periods) -> float:
+    """A number of periods in (0, MAX_PERIODS] (an unbounded count is a loop that never ends)."""
+    periods = float(positive("periods", scalar("periods", periods)))
+    if periods > MAX_PERIODS:
+        raise ValueError(f"periods must be <= {MAX_PERIODS:g} per call, got {periods!r}")
+    return periods
+
+
 @functools.lru_cache(maxsize=None)
 def rhs_functions():
     """The scaled eqs (4) and their derivatives, generated with sympy.
@@ -235,7 +247,7 @@ def integrate_period(model, y0, omega, F0=0.0, periods=1.0, n_eval=None,
     F0 : float
         Force amplitude (force unit).
     periods : float
-        Number of periods 2 pi / omega, > 0.
+        Number of periods 2 pi / omega, in (0, :data:`MAX_PERIODS`].
     n_eval : int, optional
         Number of equally spaced output points (>= 2); default: the solver's steps.
     budget : Budget, optional
@@ -251,7 +263,7 @@ def integrate_period(model, y0, omega, F0=0.0, periods=1.0, n_eval=None,
     y0 = _check_state("y0", y0, 4)
     omega = float(positive("omega", scalar("omega", omega)))
     F0 = float(finite("F0", scalar("F0", F0)))
-    periods = float(positive("periods", scalar("periods", periods)))
+    periods = _check_periods(periods)
     if n_eval is not None:
         n_eval = integer_at_least("n_eval", n_eval, 2)
     if budget is None:

@@ -28,7 +28,7 @@ import pandas as pd
 from scipy.integrate import solve_ivp
 
 from .._validate import finite, in_range, integer_at_least, nonnegative, positive, scalar
-from .flow import (ATOL, R_FORCED, R_FREE, RTOL, _check_budget, _multipliers, _params, _quarter,
+from .flow import (ATOL, R_FORCED, R_FREE, RTOL, _check_budget, _check_periods, _multipliers, _params, _quarter,
                    integrate_period, rhs_functions)
 from .model import check_model as _check_model
 
@@ -409,7 +409,7 @@ def orbit_history(model, orbit, n=513, periods=1.0):
     _check_model(model)
     _check_orbit(orbit)
     n = integer_at_least("n", n, 8)
-    periods = float(positive("periods", scalar("periods", periods)))
+    periods = _check_periods(periods)
     F0 = orbit.F0 if isinstance(orbit, ForcedOrbit) else 0.0
     sol = integrate_period(model, orbit.y0, orbit.omega, F0, periods=periods, n_eval=n)
     return pd.DataFrame({"t": sol.t, "x": sol.Y[0], "phi": sol.Y[1], "xdot": sol.Y[2],

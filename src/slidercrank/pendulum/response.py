@@ -56,13 +56,13 @@ def frequency_response(model, F0, rf_min=0.1, rf_max=10.0, phi_cap=1.5, h_max=0.
     F0 : float
         Force amplitude (model force unit), > 0.
     rf_min, rf_max : float
-        Range of ``rf = wf / wL1``, ``0 < rf_min < 1 < rf_max``.
+        Range of ``rf = wf / wL1``, ``0 < rf_min < 1 < rf_max <= 1000``.
     phi_cap : float
         Stop a branch when the first-harmonic ``|phi1|`` exceeds this (rad).
 
     h_max, h_min, max_steps, tol
         Continuation controls (arclength in ``(asinh(z/eps), ln rf)``), see
-        ``slidercrank.numerics.continuation.continuation``.
+        ``slidercrank.numerics.continuation.continuation``; ``tol`` <= 1e-3.
 
     Returns
     -------
@@ -80,6 +80,8 @@ def frequency_response(model, F0, rf_min=0.1, rf_max=10.0, phi_cap=1.5, h_max=0.
     if not rf_min < 1.0 < rf_max:
         raise ValueError(f"rf_min and rf_max must satisfy rf_min < 1 < rf_max, got "
                          f"rf_min = {rf_min!r}, rf_max = {rf_max!r}")
+    if rf_max > 1e3:
+        raise ValueError(f"rf_max must be <= 1000 (far above the piston mode), got {rf_max!r}")
     phi_cap = float(in_range("phi_cap", scalar("phi_cap", phi_cap), 0.0, np.pi,
                              lo_open=True, hi_open=True))
     h_max = _scalar("h_max", h_max, positive)
@@ -88,6 +90,8 @@ def frequency_response(model, F0, rf_min=0.1, rf_max=10.0, phi_cap=1.5, h_max=0.
         raise ValueError(f"h_min must be <= h_max = {h_max!r}, got {h_min!r}")
     max_steps = integer_at_least("max_steps", max_steps, 1)
     tol = _scalar("tol", tol, positive)
+    if tol > 1e-3:
+        raise ValueError(f"tol must be <= 1e-3 (a Newton tolerance on scaled amplitudes), got {tol!r}")
     modes = model.linear_modes()
     wL1 = modes.frequencies[0]
     # unknowns s = asinh(z / eps): amplitudes from static (s ~ 1) to resonant (s ~ 6) get

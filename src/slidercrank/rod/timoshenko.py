@@ -48,6 +48,9 @@ def _check(S, Z, r, L, k, shear):
         raise ValueError("radius_of_gyration must be > 0 for a Timoshenko rod (k = 0 is the "
                          "Euler-Bernoulli rod)")
     shear = float(positive("shear", scalar("shear", shear)))
+    if shear > 1e3:
+        # E/(kappa G) is about 2.6 to 3.5 for metals, tens for sandwich sections
+        raise ValueError(f"shear = E/(kappa G) must be <= 1000, got {shear!r}")
     return S, Z, r, L, k, shear
 
 

@@ -231,7 +231,7 @@ def unstable_intervals(Z, S_min, S_max, axial_force="thesis", modes=1, eta=0.0, 
     r, L : float
         Crank and rod length, ``0 < r < L`` (only r/L matters).
     tol : float
-        Zones of width <= tol (in S, after clipping) are not listed; >= 0.
+        Zones of width <= tol (in S, after clipping) are not listed; ``0 <= tol < S_max - S_min``.
     refine : bool
         Refine every edge on the monodromy (default).  ``False`` (undamped only): Hill's edges
         alone (``edge_difference`` NaN).
@@ -246,6 +246,9 @@ def unstable_intervals(Z, S_min, S_max, axial_force="thesis", modes=1, eta=0.0, 
     S_min, S_max = _window(S_min, S_max)
     eta = float(in_range("eta", scalar("eta", eta), 0.0, 1.0, hi_open=True))
     tol = float(nonnegative("tol", scalar("tol", tol)))
+    if tol >= S_max - S_min:
+        raise ValueError(f"tol must be < S_max - S_min = {S_max - S_min!r} (no zone could be "
+                         f"listed), got {tol!r}")
     refine, growth = flag("refine", refine), flag("growth", growth)
     if not growth and eta > 0:
         raise ValueError(f"growth=False needs eta = 0 (damped zones come from the growth), got eta = {eta!r}")
