@@ -63,29 +63,41 @@ CELLS = [
 ]
 
 
+BUILD_BOOK = [sys.executable, str(ROOT / "tools" / "build_book.py"), "--jobs", "1", "--root"]
+
+
 @pytest.fixture(scope="module")
 def tiny_builds(tmp_path_factory):
-    """Build the throw-away books of CELLS, two at a time (each is mostly start-up: Sphinx and one
-    kernel), and return each build's (exit code, log)."""
+    """Build the throw-away books of CELLS as ``make book`` does (tools/build_book.py), and the
+    failing one also as ``make chapter`` does (jupyter-book itself), two builds at a time (each
+    is mostly start-up: Sphinx and one kernel); return each build's (exit code, log)."""
     from concurrent.futures import ThreadPoolExecutor
 
-    def build(i_cell):
-        i, (cell, _) = i_cell
-        book = tiny_book(tmp_path_factory.mktemp(f"tiny{i}"), cell)
-        proc = subprocess.run([JB, "build", str(book), *FLAGS], capture_output=True, text=True,
-                              timeout=600)
-        return proc.returncode, proc.stdout[-3000:] + proc.stderr[-3000:]
+    jobs = [(i, cell, "book") for i, (cell, _) in enumerate(CELLS)] + [(1, CELLS[1][0], "chapter")]
+
+    def build(job):
+        i, cell, how = job
+        book = tiny_book(tmp_path_factory.mktemp(f"tiny{i}{how}"), cell)
+        cmd = BUILD_BOOK + [str(book), *FLAGS[1:]] if how == "book" else [JB, "build", str(book), *FLAGS]
+        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+        return (i, how), (proc.returncode, proc.stdout[-3000:] + proc.stderr[-3000:])
 
     with ThreadPoolExecutor(max_workers=2) as pool:
-        return list(pool.map(build, enumerate(CELLS)))
+        return dict(pool.map(build, jobs))
 
 
 @pytest.mark.parametrize("i", range(len(CELLS)), ids=[c for c, _ in CELLS])
 def test_a_raising_cell_fails_the_build(tiny_builds, i):
     """With this config a cell that raises makes the build exit non-zero (and a clean one does
     not), so a broken chapter cannot hide in a report file."""
-    rc, log = tiny_builds[i]
+    rc, log = tiny_builds[(i, "book")]
     assert (rc == 0) == CELLS[i][1], log
+
+
+def test_a_raising_cell_fails_a_plain_jupyter_book_build(tiny_builds):
+    """The same rule for ``jupyter-book build`` with the project's config (``make chapter``)."""
+    rc, log = tiny_builds[(1, "chapter")]
+    assert rc != 0, log
 
 
 def test_config_makes_the_build_a_real_test():

@@ -1,6 +1,9 @@
 """Build the whole book from scratch on every core: run the notebooks in parallel, then Sphinx.
 
-Usage: python tools/build_book.py [--jobs N] [jupyter-book flags, default -W -n --keep-going]
+Usage: python tools/build_book.py [--jobs N] [--root DIR] [jupyter-book flags, default -W -n --keep-going]
+
+``--root`` builds another book with the same machinery (the throw-away books of tests/test_book.py);
+the default is this repository.
 
 Jupyter Book executes the notebooks one after another while Sphinx reads them, so a clean build
 uses one core.  This script (``make book``) does the same work in two steps:
@@ -37,6 +40,15 @@ ROOT = Path(__file__).resolve().parents[1]
 BUILD = ROOT / "_build"
 CACHE = BUILD / ".jupyter_cache"
 CONFIG = BUILD / "_config_book.yml"
+
+
+def set_root(root: Path) -> None:
+    """Build the book in ``root`` (its ``_toc.yml``, ``_config.yml``, ``_build/``)."""
+    global ROOT, BUILD, CACHE, CONFIG
+    ROOT = Path(root).resolve()
+    BUILD = ROOT / "_build"
+    CACHE = BUILD / ".jupyter_cache"
+    CONFIG = BUILD / "_config_book.yml"
 
 #: Pages in the order they are started: longest first (execution times of a clean build on the
 #: 2-core development machine), the pages that only gather shared results last; a page not
@@ -142,6 +154,13 @@ def main(argv: list[str]) -> int:
     if jobs < 1:
         print(f"--jobs must be at least 1, got {jobs}")
         return 2
+    if "--root" in argv:
+        i = argv.index("--root")
+        set_root(Path(argv[i + 1]))
+        del argv[i:i + 2]
+        if not (ROOT / "_toc.yml").exists():
+            print(f"--root: no _toc.yml in {ROOT}")
+            return 2
     flags = argv or ["-W", "-n", "--keep-going"]
     if CACHE.exists():
         print(f"{CACHE} exists: start from a clean _build (make book removes it)")
