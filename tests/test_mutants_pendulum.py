@@ -186,7 +186,7 @@ def test_detect_reports_an_unlocated_point_with_its_bracket(monkeypatch):
     def fail(*args, **kwargs):
         raise RuntimeError("Newton did not converge")
     monkeypatch.setattr(bf, "locate", fail)
-    monkeypatch.setattr(bf, "_fold_or_branch_point", fail)
+    monkeypatch.setattr(bf, "_fold_or_branch_point", fail, raising=False)   # asymmetric folds
     failed = bf.detect(M, br)
     assert [i for _, i in failed] == [i for _, i in found]
     for (msg, i), (p, _) in zip(failed, found):
@@ -196,3 +196,18 @@ def test_detect_reports_an_unlocated_point_with_its_bracket(monkeypatch):
         # the located point is near its bracket (at a fold the branch turns back in rf, so it
         # need not lie between the two neighbours' rf)
         assert abs(p.rf - lo) < 0.05 and abs(p.rf - hi) < 0.05
+
+
+# -- the printed backbone starts from zero amplitude where its radicand vanishes --------------------
+def test_printed_backbone_starts_continuously_from_zero_amplitude():
+    import dataclasses
+    # with a soft spring (k / 100) the printed eq (8) has a real root in omega: below it no real
+    # B1, above it B1 grows continuously from zero
+    soft = dataclasses.replace(M, k=M.k / 100)
+    w = np.linspace(1.0, 4.0, 301)
+    B1 = soft.printed_backbone(w).B1 / soft.l
+    real = np.isfinite(B1)
+    first = int(np.argmax(real))
+    assert 0 < first and np.all(real[first:]) and not np.any(real[:first])
+    assert B1[first] < 0.15                      # one grid step above the root: a small amplitude
+    assert np.all(np.diff(B1[first:]) > 0)

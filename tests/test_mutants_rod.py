@@ -227,3 +227,10 @@ def test_speed_sweep_without_resonances_keeps_the_columns():
     sw = steady_state.speed_sweep(1.5, 2.0, 12.0, fractions=[0.99, 1.0], modes=1)
     assert len(sw.resonances) == 0
     assert list(sw.resonances.columns) == ["mode", "order", "S", "fraction"]
+
+
+@pytest.mark.parametrize("Lbad", [-12.0, 0.0, -1e-9])
+def test_timoshenko_modal_sum_names_L(Lbad):
+    from slidercrank.rod import timoshenko
+    with pytest.raises(ValueError, match="^L must be > 0"):
+        timoshenko.modal_sum(0.2, 1.0, 2.0, Lbad, 0.3, 3.0)
