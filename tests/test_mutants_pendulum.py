@@ -211,3 +211,11 @@ def test_printed_backbone_starts_continuously_from_zero_amplitude():
     assert 0 < first and np.all(real[first:]) and not np.any(real[:first])
     assert B1[first] < 0.15                      # one grid step above the root: a small amplitude
     assert np.all(np.diff(B1[first:]) > 0)
+
+
+def test_forced_first_harmonic_records_its_variant():
+    from slidercrank.pendulum.averaging import variant_name
+    for gs, qg in ((1, True), (-1, True), (1, False)):
+        res = M.forced_first_harmonic([0.5, 2.0], 100.0, gravity_sign=gs, quartic_gravity=qg)
+        assert res.variant == variant_name(gs, qg)
+    assert M.forced_first_harmonic([0.5], 100.0).variant == "consistent"

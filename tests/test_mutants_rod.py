@@ -234,3 +234,35 @@ def test_timoshenko_modal_sum_names_L(Lbad):
     from slidercrank.rod import timoshenko
     with pytest.raises(ValueError, match="^L must be > 0"):
         timoshenko.modal_sum(0.2, 1.0, 2.0, Lbad, 0.3, 3.0)
+
+
+# -- more results that must keep their settings and document their columns ------------------------
+def test_modal_result_keeps_its_method_and_peaks_use_the_mode():
+    from slidercrank.rod import modal, shortening
+    for method in ("rk4", "dop853"):
+        assert modal.solve_mode(1, 0.2, 1.0, 2.0, L, revolutions=1, dtheta_deg=1.0,
+                                method=method).method == method
+    # delta_XB of a mode-3 peak is app. C for mode 3 (the shortening grows like n^2)
+    res = modal.solve_mode(3, 0.2, 1.0, 2.0, L, revolutions=1, dtheta_deg=1.0)
+    pk = res.peaks()
+    want = [shortening.piston_error(q, np.radians(t), 2.0, L, n=3) for q, t in zip(pk.q, pk.theta_deg)]
+    np.testing.assert_allclose(pk.delta_XB, want, rtol=1e-12)
+    np.testing.assert_allclose(pk.delta_L, shortening.rod_shortening(pk.q.values, L, n=3), rtol=1e-12)
+
+
+def test_damped_single_zone_lies_inside_its_undamped_zone():
+    und = zones.unstable_intervals(Z, 0.1, 0.12).frame
+    dam = zones.unstable_intervals(Z, 0.1, 0.12, eta=0.01).frame
+    assert len(und) == len(dam) == 1
+    assert und.S_lo[0] < dam.S_lo[0] < dam.S_hi[0] < und.S_hi[0]
+    # edge_difference compares Hill with the monodromy: not defined for damped zones
+    assert np.isfinite(und.edge_difference[0]) and np.isnan(dam.edge_difference[0])
+
+
+def test_hill_intervals_frame_columns():
+    from slidercrank.rod import zones_hill
+    f = zones_hill.unstable_intervals(Z, 1, 0.1, 0.2)
+    assert set(f.columns) == {"n", "Z", "r", "multiplier", "S_lo", "S_hi", "width", "S_lo_full",
+                              "S_hi_full"}
+    assert np.all(f["Z"] == Z) and np.all(f["n"] == 1)
+
