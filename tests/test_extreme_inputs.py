@@ -51,8 +51,9 @@ def test_timoshenko_shear_bounded(shear):
         timoshenko.static_limit_S(1.5, 12.0, 0.3, shear)
 
 
-def test_shaken_pendulum_threshold_above_at_start():
-    with pytest.raises(ValueError, match="F0 = 1e\\+300: the linear piston motion is above"):
-        bifurcation.shaken_pendulum_threshold(M, 1e300)
-    # an ordinary force still has its threshold above the resonance
+def test_shaken_pendulum_threshold_no_crossing_at_large_force():
+    # above about 1600 lbf the linear a w exceeds sqrt(2 g l) over the whole range above the
+    # resonance: no upward crossing, NaN (a gap in the design chart); an ordinary force has one
+    assert np.isnan(bifurcation.shaken_pendulum_threshold(M, 1e300))
+    assert np.isnan(bifurcation.shaken_pendulum_threshold(M, 2000.0))
     assert 1.2 < bifurcation.shaken_pendulum_threshold(M, 100.0) < 20

@@ -174,7 +174,7 @@ def _scales(orbit):
 def locate_branch_point(model, orbit, tol=1e-12, maxiter=40) -> Bifurcation:
     """Locate a branch point of the full-period orbits near ``orbit``: where
     ``[M - I | dG/dw]`` has rank 3 (two families cross, ``det(M - I) = 0`` with no fold), by
-    Newton on the regular system of :mod:`slidercrank.pendulum._branch_point`.
+    Newton on the regular system of ``slidercrank.pendulum._branch_point``.
 
     Raises
     ------
@@ -418,7 +418,10 @@ def shaken_pendulum_threshold(model, F0) -> float:
     -------
     float
         The first ``rf`` in ``[1.2, 0.999 wL2 / wL1]`` where ``a w`` reaches ``sqrt(2 g l)``
-        (NaN when it stays below; a ValueError naming ``F0`` when it is above at ``rf = 1.2``).
+        NaN when there is no upward crossing: ``a w`` stays below the limit (small ``F0``), or
+        it is above the limit over the whole range (large ``F0``, about 1600 lbf for the
+        paper's engine), where the linear criterion places no threshold above the resonance;
+        a design chart shows these as gaps.
     """
     from scipy.optimize import brentq
     _check_model(model)
@@ -436,10 +439,6 @@ def shaken_pendulum_threshold(model, F0) -> float:
     # bracketed on a fine grid from rf = 1.2, then located by brentq
     grid = np.geomspace(1.2, 0.999 * wL2 / wL1, 400)
     vals = np.array([f(r) for r in grid])
-    if vals[0] >= 0:
-        raise ValueError(f"F0 = {F0!r}: the linear piston motion is above the limit "
-                         f"(a w)^2 = 2 g l already at rf = 1.2 (the threshold is not above the "
-                         f"pendulum resonance)")
     up = np.nonzero((vals[:-1] < 0) & (vals[1:] >= 0))[0]
     if up.size == 0:
         return float("nan")
