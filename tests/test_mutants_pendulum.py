@@ -219,3 +219,25 @@ def test_forced_first_harmonic_records_its_variant():
         res = M.forced_first_harmonic([0.5, 2.0], 100.0, gravity_sign=gs, quartic_gravity=qg)
         assert res.variant == variant_name(gs, qg)
     assert M.forced_first_harmonic([0.5], 100.0).variant == "consistent"
+
+
+def test_shaken_pendulum_threshold_is_nan_for_a_tiny_force_and_inside_its_window():
+    from slidercrank.pendulum import bifurcation as bf
+    w1, w2 = M.linear_modes().frequencies
+    assert np.isnan(bf.shaken_pendulum_threshold(M, 0.01))      # a w stays below sqrt(2 g l)
+    for F0 in (1.0, 100.0):
+        rf = bf.shaken_pendulum_threshold(M, F0)
+        assert 1.2 < rf < w2 / w1
+
+
+@pytest.mark.parametrize("bad", [np.array([1.0, 2.0]), [3.0, 4.0]])
+def test_continue_hb_names_rf_max(bad):
+    with pytest.raises(ValueError, match="^rf_max must be a single number"):
+        hb.continue_hb(M, hb.solve(M, 100.0, 2.0, 4), 1, rf_max=bad)
+
+
+def test_sweep_may_record_every_period():
+    from slidercrank.pendulum import damped as dm
+    MD = dm.with_damping_ratio(M, 0.05)
+    s = dm.sweep(MD, 100.0, [0.5, 0.6], periods=3, record=3)
+    assert len(s) == 2 and np.all(np.isfinite(s.select_dtypes("number").values))

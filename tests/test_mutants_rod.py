@@ -266,3 +266,51 @@ def test_hill_intervals_frame_columns():
                               "S_hi_full"}
     assert np.all(f["Z"] == Z) and np.all(f["n"] == 1)
 
+
+
+def test_time_convergence_default_model_is_the_thesis_model():
+    from slidercrank.rod import fem_convergence
+    kw = dict(elements=4, steps=(90, 180, 360))
+    a = fem_convergence.time_convergence(0.2, 1.0, 2.0, L, **kw)
+    b = fem_convergence.time_convergence(0.2, 1.0, 2.0, L, axial="thesis", **kw)
+    assert a.equals(b)
+
+
+@pytest.mark.parametrize("bad", [np.array([0.0, 0.1]), [0.01, 0.02]])
+def test_mathieu_chart_names_eta(bad):
+    from slidercrank.rod import mathieu
+    with pytest.raises(ValueError, match="^eta must be a single number"):
+        mathieu.stability_chart([0.1, 0.2], [1.0], eta=bad)
+
+
+def test_timoshenko_modal_sum_of_one_mode():
+    from slidercrank.rod import timoshenko
+    kw = dict(revolutions=1, steps_per_rev=360)
+    one = timoshenko.modal_sum(0.2, 1.0, 2.0, L, 0.3, 3.0, modes=(1,), **kw)
+    two = timoshenko.modal_sum(0.2, 1.0, 2.0, L, 0.3, 3.0, modes=(1, 3), **kw)
+    assert one.modes == (1,) and np.all(np.isfinite(one.midspan))
+    # mode 3 adds a small correction to mode 1's midspan response
+    assert 0 < np.max(np.abs(two.midspan - one.midspan)) < 0.2 * np.max(np.abs(one.midspan))
+
+
+def test_hill_intervals_against_the_monodromy_zones():
+    # second method: the zones of unstable_intervals (Hill edges refined on the monodromy)
+    from slidercrank.rod import zones_hill
+    hill = zones_hill.unstable_intervals(Z, 1, 0.1, 0.3)
+    mono = zones.unstable_intervals(Z, 0.1, 0.3, modes=1, growth=False).frame
+    assert list(hill["r"]) == list(mono["k"])
+    np.testing.assert_allclose(hill["S_lo"], mono["S_lo"], rtol=1e-6)
+    np.testing.assert_allclose(hill["S_hi"], mono["S_hi"], rtol=1e-6)
+
+
+def test_speed_ranges_S_follows_the_crank_speed():
+    from slidercrank.cases import THESIS_ROD as rod
+    from slidercrank.rod import design
+    t = design.speed_ranges(rod.E, rod.I, rod.M3, rod.M4, rod.r, rod.L)
+    t = t.frame if hasattr(t, "frame") else t
+    assert len(t) >= 5 and set(t.allowed) == {True, False}
+    # S is proportional to 1 / omega^2 (eq 39): S omega^2 is one constant; the fast end of a
+    # range has the small S
+    cS = t.S_lo.iloc[0] * t.omega_hi.iloc[0] ** 2
+    np.testing.assert_allclose(t.S_lo * t.omega_hi**2, cS, rtol=1e-9)
+    np.testing.assert_allclose(t.S_hi * t.omega_lo**2, cS, rtol=1e-9)
