@@ -241,3 +241,15 @@ def test_sweep_may_record_every_period():
     MD = dm.with_damping_ratio(M, 0.05)
     s = dm.sweep(MD, 100.0, [0.5, 0.6], periods=3, record=3)
     assert len(s) == 2 and np.all(np.isfinite(s.select_dtypes("number").values))
+
+
+# -- the exact forced response against single shooting (a second method) ---------------------------
+def test_frequency_response_amplitudes_agree_with_shooting():
+    from slidercrank.pendulum import response
+    r = response.frequency_response(M, 100.0, rf_min=0.5, rf_max=2.0, max_steps=6)
+    f = r.frame if hasattr(r, "frame") else r
+    assert set(f.branch) == {"in-phase", "out-of-phase"}
+    for i in (1, len(f) - 3):
+        o = fp.shoot(M, 100.0, float(f.rf.iloc[i]))
+        assert f.phi1.iloc[i] == pytest.approx(o.phi1, rel=1e-6)
+        assert f.x1.iloc[i] == pytest.approx(o.x1, rel=1e-6)
