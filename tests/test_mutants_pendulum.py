@@ -253,3 +253,12 @@ def test_frequency_response_amplitudes_agree_with_shooting():
         o = fp.shoot(M, 100.0, float(f.rf.iloc[i]))
         assert f.phi1.iloc[i] == pytest.approx(o.phi1, rel=1e-6)
         assert f.x1.iloc[i] == pytest.approx(o.x1, rel=1e-6)
+
+
+@pytest.mark.parametrize("bad", [np.array([10.0, 20.0]), [50.0, 60.0]])
+def test_two_parameter_locus_names_F0_min(bad):
+    from slidercrank.pendulum import bifurcation as bf
+    br = bf.symmetric_branches(M, 100.0, rf_max=4.0)[0]
+    point = next(p for p, _ in bf.detect(M, br) if p.kind == "fold")
+    with pytest.raises(ValueError, match="^F0_min must be a single number"):
+        bf.two_parameter_locus(M, point, bad, 200.0)
