@@ -10,7 +10,8 @@ Usage (from the repository root)::
     python tools/mutation_sample.py prepare [--workdir DIR]   # copy the tree, generate all mutants
     python tools/mutation_sample.py sample  [--workdir DIR] [--seed S] [--per-module N] [--per-core M]
     python tools/mutation_sample.py run     [--workdir DIR] [--chunk K]   # run the unrun sampled ones
-    python tools/mutation_sample.py score   [--workdir DIR] [--markdown]
+    python tools/mutation_sample.py score   [--workdir DIR] [--markdown] [--sample FILE]
+    python tools/mutation_sample.py verify  NAME... --tests TEST...  [--workdir DIR]
 
 ``make mutants-sample`` runs the four in turn.  The work happens in a copy of ``src/``, ``tests/``
 and ``pyproject.toml`` (default ``_build/mutants-sample/``) whose ``[tool.mutmut]`` section is
@@ -29,10 +30,13 @@ Choices, and why:
   having run.  A function called at import time still runs un-mutated in the server; the
   survivor list says so where it matters.
 * A mutant no selected test reaches ("no tests") counts as surviving, as in ``mutation_score.py``.
-* The sample is stratified by module: every module gets ``--per-module`` mutants drawn uniformly
-  without replacement (``random.Random(seed)``, names sorted first so the draw does not depend on
-  file order), the numerical cores in :data:`CORES` get ``--per-core``; a module with fewer
-  mutants is run completely.
+* The sample is stratified by module: each module's mutant names (sorted) are permuted by
+  ``random.Random(f"{seed}:{module}")`` and the first ``--per-module`` are taken (``--per-core``
+  for the numerical cores in :data:`CORES`); a module with fewer mutants is run completely.  A
+  larger k extends the sample, it never redraws it, so a run can be extended step by step.
+* ``verify NAMES --tests TESTS`` runs survivors against tests written after the mutmut pass (the
+  way mutmut does: ``MUTANT_UNDER_TEST`` and the mutated copy's trampolines), after checking that
+  those tests pass on the un-mutated copy; ``score`` counts these kills apart from mutmut's.
 """
 from __future__ import annotations
 
@@ -131,6 +135,11 @@ def prepare(workdir: Path) -> int:
     if n != 1:
         raise SystemExit("pyproject.toml: no [tool.mutmut] section to replace")
     (workdir / "pyproject.toml").write_text(text)
+    head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True,
+                          text=True).stdout.strip()
+    dirty = subprocess.run(["git", "status", "--porcelain", "--", "src", "tests"], cwd=ROOT,
+                           capture_output=True, text=True).stdout.strip()
+    (workdir / "snapshot.txt").write_text(head + ("+worktree" if dirty else "") + "\n")
     code = (
         "import os\n"
         "from mutmut import __main__ as M\n"
@@ -179,8 +188,8 @@ def sample(workdir: Path, seed: int, per_module: int, per_core: int) -> int:
     population = defaultdict(int)
     for name in allr:
         population[module_of(name)] += 1
-    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True,
-                            text=True).stdout.strip()
+    snap = workdir / "snapshot.txt"
+    commit = snap.read_text().strip() if snap.exists() else "?"
     (workdir / "sample.json").write_text(json.dumps(
         {"commit": commit, "seed": seed, "per_module": per_module, "per_core": per_core,
          "population": dict(sorted(population.items())), "names": chosen}, indent=1))
