@@ -247,7 +247,7 @@ def integrate_period(model, y0, omega, F0=0.0, periods=1.0, n_eval=None,
     F0 : float
         Force amplitude (force unit).
     periods : float
-        Number of periods 2 pi / omega, in (0, :data:`MAX_PERIODS`].
+        Number of periods 2 pi / omega, in (0, ``MAX_PERIODS``].
     n_eval : int, optional
         Number of equally spaced output points (>= 2); default: the solver's steps.
     budget : Budget, optional
