@@ -143,14 +143,17 @@ def axial_approximation_error(lam, mass_ratio, n_theta: int = 721):
     broadcast(lam=lam, mass_ratio=mass_ratio)
     lam, mass_ratio = np.broadcast_arrays(lam, mass_ratio)
     theta = np.linspace(0.0, 2 * np.pi, int(n_theta), endpoint=False)
-    shape = lam.shape + (1,)
-    M4 = 1.0
-    M3 = mass_ratio.reshape(shape) * M4
-    r = 1.0
-    L = r / lam.reshape(shape)
-    Rx, _, _ = _reactions(r, L, theta, 1.0, M3, M4)
-    K = (M3 + M4) * r
-    return np.max(np.abs(Rx / K + np.cos(theta)), axis=-1)
+    # Rx is linear in the masses (no piston force): Rx = M3 A(lam, theta) + M4 B(lam, theta),
+    # so the kinematics are evaluated once per distinct lam, not once per (lam, mass ratio);
+    # with r = omega = M4 = 1, K = M3 + M4 and Rx/K = (m A + B)/(m + 1), m = M3/M4
+    lam_u, inverse = np.unique(lam, return_inverse=True)
+    L = 1.0 / lam_u[:, None]
+    A = _reactions(1.0, L, theta, 1.0, 1.0, 0.0)[0]
+    B = _reactions(1.0, L, theta, 1.0, 0.0, 1.0)[0]
+    m = mass_ratio.reshape(-1, 1)
+    idx = inverse.reshape(-1)
+    err = np.max(np.abs((m * A[idx] + B[idx]) / (m + 1.0) + np.cos(theta)), axis=-1)
+    return err.reshape(lam.shape)[()]
 
 
 def best_Q(mech: SliderCrank, M3, M4, n_theta: int = 721):
