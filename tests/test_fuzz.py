@@ -36,10 +36,7 @@ NOT_YET: dict = {}
 #: Holes found and not yet closed in their module (the fix is pending there): these exact cases
 #: are excluded from the module's check, every other case of the module must pass.  Once its
 #: module validates the value the test warns "closed, remove from PENDING": delete the entry.
-PENDING = {
-    "presentation.cache": {("slidercrank.presentation.cache.cached", "folder", v)
-                           for v in ("nan", "inf", "complex", "bool", "2-D array")},
-}
+PENDING: dict = {}
 #: Modules whose public names are only result data classes or re-exports: nothing to fuzz.
 NOTHING_TO_FUZZ = {"pendulum.averaging", "pendulum.periodic"}
 BAD = ("other", "hang", "nonfinite", "accepted")

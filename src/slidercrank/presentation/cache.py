@@ -59,6 +59,8 @@ def cached(fn, *args, name: str | None = None, folder: str | Path | None = None,
     for v in list(args) + list(kwargs.values()):
         if "object at 0x" in repr(v):
             raise ValueError(f"arguments must have a stable repr (numbers, strings, lists), got {v!r}")
+    if folder is not None and not isinstance(folder, (str, Path)):
+        raise ValueError(f"folder must be a path (str or Path), got {folder!r}")
     folder = Path(folder) if folder is not None else CACHE_DIR
     if folder.exists() and not folder.is_dir():
         raise ValueError(f"folder must be a directory, got the file {folder}")

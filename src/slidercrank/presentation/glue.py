@@ -22,6 +22,7 @@ import re
 
 import numpy as np
 
+from .._validate import flag
 from .plotting import FIGURE_DPI
 
 __all__ = ["glue_number", "glue_text", "glue_figure", "in_book_build", "BOOK_BUILD_ENV", "FIGURE_DPI"]
@@ -145,8 +146,7 @@ def glue_figure(name: str, fig, *, close: bool = True) -> None:
         raise ValueError(f"fig must be a matplotlib Figure, got {type(fig).__name__}")
     if not fig.axes:
         raise ValueError(f"fig {name!r} has no axes: nothing to show")
-    if not isinstance(close, bool):
-        raise ValueError(f"close must be True or False, got {close!r}")
+    close = flag("close", close)
     image = _png_2x(fig)
     _glue(name, image)
     if not in_book_build():
