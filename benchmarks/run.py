@@ -2,8 +2,9 @@
 
 Usage: python benchmarks/run.py [--book] [--quick] [name-filter]
 
-With ``--book`` it also times a clean build of the whole book (every notebook executed), the
-number that decides how long CI and a reader's ``make book`` take.
+With ``--book`` it also times a clean build of the whole book as ``make book`` runs it (every
+notebook executed, on every core), the number that decides how long CI and a reader's
+``make book`` take.
 
 Each ``benchmarks/bench_*.py`` defines ``BENCHMARKS``, a list of :class:`Benchmark`.  For each
 one this prints the solver's best time over ``repeat`` runs, the baseline's, and the ratio
@@ -59,13 +60,13 @@ def load():
 
 
 def book_build_time() -> float:
-    """Seconds for a clean ``jupyter-book build`` of the whole book (raises if it fails)."""
+    """Seconds for a clean build of the whole book as ``make book`` does it
+    (``tools/build_book.py``: the notebooks on every core, then Sphinx; raises if it fails)."""
     root = HERE.parent
     shutil.rmtree(root / "_build", ignore_errors=True)
-    jb = str(Path(sys.executable).parent / "jupyter-book")
     t0 = time.perf_counter()
-    proc = subprocess.run([jb, "build", str(root), "--all", "-W", "-n", "--keep-going"],
-                          capture_output=True, text=True)
+    proc = subprocess.run([sys.executable, str(root / "tools" / "build_book.py"),
+                           "-W", "-n", "--keep-going"], capture_output=True, text=True, cwd=root)
     dt = time.perf_counter() - t0
     if proc.returncode != 0:
         raise RuntimeError("book build failed:\n" + proc.stdout[-3000:] + proc.stderr[-3000:])
