@@ -8,7 +8,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 JB_FLAGS := -W -n --keep-going
 
-.PHONY: book test unit layers mutants book-clean chapter bench clean venv reproducible offline
+.PHONY: book test unit layers mutants mutants-sample book-clean chapter bench clean venv reproducible offline
 
 $(STAMP): requirements.txt pyproject.toml tools/ipython_kernel_config.py
 	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "need $(PYTHON) on PATH (or make PYTHON=/path/to/python3.11)"; exit 1; }
@@ -36,13 +36,19 @@ layers: $(STAMP)
 unit: $(STAMP)
 	$(PY) -m pytest -q -m "not book"
 
+# The book tests leave a clean whole-book build in _build/html: its text is the first half of the
+# reproducibility check (as make reproducible), the second clean build at the end is the other.
 test: $(STAMP)
 	$(VENV)/bin/lint-imports --no-cache
 	$(PY) -m pytest -q -m "not book" --bad-input-report=.bad-input.json
 	$(PY) tools/bad_input_coverage.py .bad-input.json
 	$(PY) -m pytest -q -m book
+	$(PY) tools/glued_values.py _build/html > .repro-1.json
 	$(MAKE) --no-print-directory chapter CH=book/kinematics.md
 	$(PY) benchmarks/run.py --quick
+	rm -rf _build && $(PY) tools/build_book.py $(JB_FLAGS)
+	$(PY) tools/glued_values.py _build/html > .repro-2.json
+	$(PY) tools/glued_values.py --compare .repro-1.json .repro-2.json
 
 # Rebuild one chapter quickly: make chapter CH=book/kinematics.md
 chapter: $(STAMP)
@@ -55,6 +61,14 @@ mutants: $(STAMP)
 	$(VENV)/bin/mutmut run --max-children 2 || true
 	$(VENV)/bin/mutmut results --all true > .mutants.txt || true
 	$(PY) tools/mutation_score.py .mutants.txt
+
+# A sampled mutation score of rod/ and pendulum/ (tools/mutation_sample.py: a seeded, stratified
+# draw of mutants run by mutmut in a copy under _build/mutants-sample/, Wilson intervals).
+mutants-sample: $(STAMP)
+	$(PY) tools/mutation_sample.py prepare
+	$(PY) tools/mutation_sample.py sample
+	$(PY) tools/mutation_sample.py run
+	$(PY) tools/mutation_sample.py score
 
 bench: $(STAMP)
 	$(PY) benchmarks/run.py --book
