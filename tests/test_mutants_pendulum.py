@@ -262,3 +262,36 @@ def test_two_parameter_locus_names_F0_min(bad):
     point = next(p for p, _ in bf.detect(M, br) if p.kind == "fold")
     with pytest.raises(ValueError, match="^F0_min must be a single number"):
         bf.two_parameter_locus(M, point, bad, 200.0)
+
+
+def test_printed_backbone_x1_is_X1_B1():
+    w = WL1 * np.array([0.9, 1.1])
+    bb = M.printed_backbone(w)
+    S = M.linear_modes().shapes
+    np.testing.assert_allclose(bb.x1, S[0, 0] * bb.B1, rtol=1e-14)
+    np.testing.assert_array_equal(bb.to_frame()["x1"], bb.x1)
+
+
+def test_switch_branch_names_the_kind_it_got():
+    from slidercrank.pendulum import bifurcation as bf
+    br = bf.symmetric_branches(M, 100.0, rf_max=4.0)[0]
+    fold = next(p for p, _ in bf.detect(M, br) if p.kind == "fold")
+    with pytest.raises(ValueError, match="kind 'symmetry-breaking', got 'fold'"):
+        bf.switch_branch(M, fold)
+    with pytest.raises(ValueError, match="got 'str'"):
+        bf.switch_branch(M, "point")
+
+
+def test_branch_frame_holds_each_orbit():
+    br = fp.continue_branch(M, fp.shoot(M, 100.0, 2.0), 1, rf_max=3.0, max_steps=3)
+    f = br.to_frame()
+    for col in ("rf", "phi1", "x1", "asymmetry", "max_multiplier", "residual"):
+        np.testing.assert_array_equal(f[col], [getattr(o, col) for o in br.orbits])
+
+
+def test_variant_branch_frame_columns():
+    from slidercrank.pendulum import variants
+    v = variants.variant_response(M, 100.0, np.array([0.1, 0.2]), "quartic")
+    f = v.to_frame()
+    assert "method" in f.columns and set(f["method"]) == {"quartic"}
+    assert np.all(f["F0"] == 100.0)

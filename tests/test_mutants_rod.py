@@ -314,3 +314,47 @@ def test_speed_ranges_S_follows_the_crank_speed():
     cS = t.S_lo.iloc[0] * t.omega_hi.iloc[0] ** 2
     np.testing.assert_allclose(t.S_lo * t.omega_hi**2, cS, rtol=1e-9)
     np.testing.assert_allclose(t.S_hi * t.omega_lo**2, cS, rtol=1e-9)
+
+
+def test_modal_delta_XB_is_app_C_on_the_whole_history():
+    from slidercrank.rod import modal, shortening
+    res = modal.solve_mode(3, 0.2, 1.0, 2.0, L, revolutions=1, dtheta_deg=1.0)
+    want = shortening.piston_error(res.q, res.theta, 2.0, L, n=3)
+    np.testing.assert_allclose(res.delta_XB(), want, rtol=1e-12)
+
+
+def test_time_convergence_columns():
+    from slidercrank.rod import fem_convergence
+    t = fem_convergence.time_convergence(0.2, 1.0, 2.0, L, elements=4, steps=(90, 180, 360))
+    for c in ("steps_per_rev", "peak4", "change_history", "change_peaks", "order_history",
+              "order_peaks", "richardson_change", "richardson_gain"):
+        assert c in t.columns, c
+
+
+@pytest.mark.parametrize("eta", [1.0, 1.5, 0.0])
+def test_full_steady_state_eta_is_a_damping_ratio_below_one(eta):
+    from slidercrank.rod import multibody_long
+    with pytest.raises(ValueError, match="^eta must"):
+        multibody_long.full_steady_state(0.2, 1.0, 2.0, L, eta=eta)
+
+
+@pytest.mark.parametrize("bad", [np.array([1.0, 2.0]), [3.0, 3.1]])
+def test_frequency_ratio_names_shear(bad):
+    with pytest.raises(ValueError, match="^shear must be a single number"):
+        rotary.frequency_ratio(1, 0.3, L, shear=bad)
+
+
+@pytest.mark.parametrize("S, Zs", [([], [1.0]), ([0.1], []), ([[0.1, 0.2]], [1.0])])
+def test_zone_chart_refuses_empty_or_2d_axes(S, Zs):
+    with pytest.raises(ValueError, match="S_values|Z_values"):
+        zones.stability_chart(S, Zs, axial_force="thesis")
+
+
+def test_boundaries_monodromy_uses_its_steps():
+    from slidercrank.rod import zones_hill
+    a = zones_hill.boundaries_monodromy(Z, 1, 0.1, 0.2, grid=101, steps=64)
+    b = zones_hill.boundaries_monodromy(Z, 1, 0.1, 0.2, grid=101, steps=512)
+    sa, sb = (x.select_dtypes("number").to_numpy(float) for x in (a, b))
+    assert sa.shape == sb.shape
+    d = np.nanmax(np.abs(sa - sb))
+    assert 0 < d < 1e-3          # a coarser integration moves the edges, a little
