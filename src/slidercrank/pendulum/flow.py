@@ -4,7 +4,8 @@ Floquet multipliers from the quarter-period map, and plain integration over whol
 
 Time is scaled, ``tau = w t`` (``w`` the orbit's angular frequency, rad/s), so every orbit has
 period ``2 pi`` in ``tau`` and ``w`` is an ordinary parameter.  State ``y = (x, phi, x', phi')``
-with ``' = d/dtau`` (so ``xdot = w x'``).  Integrator: ``solve_ivp`` DOP853, rtol 1e-10.
+with ``' = d/dtau`` (so ``xdot = w x'``).  Integrator: scipy's DOP853, rtol 1e-10, run compiled
+(:mod:`slidercrank.pendulum._quarter_jit`: the steps of ``solve_ivp`` to rounding).
 
 Every integration runs under a budget (:class:`Budget`): at most ``max_evaluations``
 right-hand-side evaluations and ``max_seconds`` of wall time; past either it raises
@@ -175,8 +176,75 @@ def _aug_rhs(model, w, F0, quad):
     return rhs
 
 
+#: Evaluations between two wall-time checks of a compiled integration.
+_CHUNK = 5000
+
+
+def _integrate_compiled(Y, t_bound, model, w, F0, use_sin, atol, budget, what, t_eval=None):
+    """Integrate from ``tau = 0`` to ``t_bound`` by scipy's DOP853 method (rtol ``RTOL``) run
+    compiled (:mod:`slidercrank.pendulum._quarter_jit`; the same steps as ``solve_ivp`` to
+    rounding): ``Y`` (4 states or the 26 of :func:`_aug_rhs`) is advanced in place.  Under
+    ``budget``: its evaluation cap checked before every evaluation, its wall time every
+    ``_CHUNK`` evaluations.  Returns ``(y_eval, nfev)``, ``y_eval`` the states at ``t_eval``
+    (ascending, in ``[0, t_bound]``) by scipy's interpolant, or None."""
+    from . import _quarter_jit as jit
+    p = np.array(_params(model), dtype=float)
+    w, F0 = float(w), float(F0)
+    cap, t0 = budget.max_evaluations, time.perf_counter()
+    if t_eval is None:
+        te, y_eval = np.empty(0), np.empty((0, Y.size))
+    else:
+        te = np.ascontiguousarray(t_eval, dtype=float)
+        y_eval = np.empty((te.size, Y.size))
+    f = np.empty(Y.size)
+    if cap < 2:
+        raise IntegrationBudgetExceeded(f"{what}: more than max_evaluations = {cap} right-hand-side "
+                                        f"evaluations (stopped at tau = 0 of the interval)")
+    h_abs = jit.start(Y, f, t_bound, p, w, F0, use_sin, RTOL, atol)
+    t, nfev, ti = 0.0, 2, 0
+    while True:
+        status, t, h_abs, nfev, ti = jit.run(
+            Y, f, t, h_abs, t_bound, p, w, F0, use_sin, RTOL, atol, jit._A, jit._B, jit._C,
+            jit._E3, jit._E5, nfev, cap, nfev + _CHUNK, te, ti, y_eval, jit._A_FULL,
+            jit._C_FULL, jit._D)
+        if status == jit.FINISHED:
+            return (None if t_eval is None else y_eval), nfev
+        if status == jit.OVER_BUDGET:
+            raise IntegrationBudgetExceeded(
+                f"{what}: more than max_evaluations = {cap} right-hand-side evaluations "
+                f"(stopped at tau = {t:.6g} of the interval; the state is far from a regular orbit)")
+        if status == jit.TOO_SMALL_STEP:
+            raise RuntimeError(f"{what}: integration failed: Required step size is less than "
+                               f"spacing between numbers.")
+        if time.perf_counter() - t0 > budget.max_seconds:
+            raise IntegrationBudgetExceeded(
+                f"{what}: more than max_seconds = {budget.max_seconds:g} s of wall time "
+                f"({nfev} evaluations, stopped at tau = {t:.6g})")
+
+
 def _quarter(model, y0, w, F0, quad, budget=DEFAULT_BUDGET):
-    """Integrate over a quarter period; return y, P = dy/dy0, dy/dw, Fourier quadratures."""
+    """Integrate over a quarter period; return y, P = dy/dy0, dy/dw, Fourier quadratures.
+
+    Compiled (:func:`_integrate_compiled`): the same steps as :func:`_quarter_scipy` to
+    rounding, DOP853 at rtol ``RTOL``, atol ``_ATOL_AUG``.
+    """
+    if not (np.all(np.isfinite(y0)) and math.isfinite(w) and w > 0):
+        raise RuntimeError(f"quarter-period integration from a non-finite state or frequency "
+                           f"(y0 = {list(y0)!r}, omega = {w!r})")
+    Y = np.zeros(26)
+    Y[:4] = y0
+    S0 = np.zeros((4, 5))
+    S0[:, :4] = np.eye(4)
+    Y[4:24] = S0.ravel()
+    _integrate_compiled(Y, QUARTER, model, w, F0, quad == "sin", _ATOL_AUG, budget,
+                        f"quarter period at omega = {w:.6g} rad/s")
+    S = Y[4:24].reshape(4, 5)
+    return Y[:4], S[:, :4], S[:, 4], Y[24:26]
+
+
+def _quarter_scipy(model, y0, w, F0, quad, budget=DEFAULT_BUDGET):
+    """:func:`_quarter` by ``scipy.integrate.solve_ivp`` and the Python right-hand side
+    :func:`_aug_rhs` (the reference the compiled integration is tested against)."""
     if not (np.all(np.isfinite(y0)) and math.isfinite(w) and w > 0):
         raise RuntimeError(f"quarter-period integration from a non-finite state or frequency "
                            f"(y0 = {list(y0)!r}, omega = {w!r})")
@@ -269,18 +337,24 @@ def integrate_period(model, y0, omega, F0=0.0, periods=1.0, n_eval=None,
     if budget is None:
         budget = Budget(max_evaluations=DEFAULT_BUDGET.max_evaluations * int(np.ceil(periods)))
     budget = _check_budget(budget)
-    f, _, _ = rhs_functions()
-    p = _params(model)
     t_end = 2 * np.pi * periods
-    t_eval = None if n_eval is None else np.linspace(0, t_end, n_eval)
-    rhs = budget._wrap(lambda t, y: f(*y, t, *p, omega, F0),
-                      f"integrate_period at omega = {omega:.6g} rad/s")
-    sol = solve_ivp(rhs, (0, t_end), y0, method="DOP853", rtol=RTOL, atol=ATOL, t_eval=t_eval)
-    if not sol.success:
-        raise RuntimeError(f"integrate_period: integration failed: {sol.message}")
-    return PeriodIntegration(_ro(sol.t / omega), _ro(sol.t), _ro(sol.y),
-                             _ro(sol.y * np.array([1, 1, omega, omega])[:, None]), omega, F0,
-                             periods, int(sol.nfev))
+    what = f"integrate_period at omega = {omega:.6g} rad/s"
+    if n_eval is not None:       # compiled, the same steps and interpolant as solve_ivp
+        tau = np.linspace(0, t_end, n_eval)
+        ys, nfev = _integrate_compiled(np.array(y0, dtype=float), t_end, model, omega, F0,
+                                       True, np.full(4, ATOL), budget, what, t_eval=tau)
+        y = ys.T
+    else:
+        f, _, _ = rhs_functions()
+        p = _params(model)
+        rhs = budget._wrap(lambda t, y: f(*y, t, *p, omega, F0), what)
+        sol = solve_ivp(rhs, (0, t_end), y0, method="DOP853", rtol=RTOL, atol=ATOL)
+        if not sol.success:
+            raise RuntimeError(f"integrate_period: integration failed: {sol.message}")
+        tau, y, nfev = sol.t, sol.y, sol.nfev
+    return PeriodIntegration(_ro(tau / omega), _ro(tau), _ro(y),
+                             _ro(y * np.array([1, 1, omega, omega])[:, None]), omega, F0,
+                             periods, int(nfev))
 
 
 def _check_budget(budget):

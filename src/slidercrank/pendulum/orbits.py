@@ -25,11 +25,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import pandas as pd
-from scipy.integrate import solve_ivp
 
 from .._validate import finite, in_range, integer_at_least, nonnegative, positive, scalar
-from .flow import (ATOL, R_FORCED, R_FREE, RTOL, _check_budget, _check_periods, _multipliers, _params, _quarter,
-                   integrate_period, rhs_functions)
+from .flow import (ATOL, R_FORCED, R_FREE, _check_budget, _check_periods, _integrate_compiled,
+                   _multipliers, _quarter, integrate_period)
 from .model import check_model as _check_model
 
 __all__ = ["FreeOrbit", "ForcedOrbit", "shoot_free", "shoot_forced", "forced_orbit",
@@ -429,14 +428,11 @@ def harmonics(model, orbit, n=256):
     n = integer_at_least("n", n, 8)
     F0 = orbit.F0 if isinstance(orbit, ForcedOrbit) else 0.0
     tau = np.arange(n) * 2 * np.pi / n
-    f, _, _ = rhs_functions()
-    p = _params(model)
-    rhs = _check_budget(None)._wrap(lambda t, y: f(*y, t, *p, orbit.omega, F0), "harmonics")
-    sol = solve_ivp(rhs, (0, 2 * np.pi), orbit.y0, method="DOP853", rtol=RTOL, atol=ATOL,
-                    t_eval=tau)
-    if not sol.success:
-        raise RuntimeError(f"harmonics: integration failed: {sol.message}")
-    X = np.abs(np.fft.rfft(sol.y[:2], axis=1)) * 2 / n
+    # DOP853 at rtol RTOL, atol ATOL (compiled: the steps and interpolant of solve_ivp)
+    ys, _ = _integrate_compiled(np.array(orbit.y0, dtype=float), 2 * np.pi, model, orbit.omega,
+                                F0, True, np.full(4, ATOL), _check_budget(None), "harmonics",
+                                t_eval=tau)
+    X = np.abs(np.fft.rfft(ys.T[:2], axis=1)) * 2 / n
     return pd.DataFrame({"harmonic": np.arange(X.shape[1]), "x": X[0], "phi": X[1]})
 
 
