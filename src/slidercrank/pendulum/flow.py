@@ -5,7 +5,7 @@ Floquet multipliers from the quarter-period map, and plain integration over whol
 Time is scaled, ``tau = w t`` (``w`` the orbit's angular frequency, rad/s), so every orbit has
 period ``2 pi`` in ``tau`` and ``w`` is an ordinary parameter.  State ``y = (x, phi, x', phi')``
 with ``' = d/dtau`` (so ``xdot = w x'``).  Integrator: scipy's DOP853, rtol 1e-10, run compiled
-(:mod:`slidercrank.pendulum._quarter_jit`: the steps of ``solve_ivp`` to rounding).
+(``slidercrank.pendulum._quarter_jit``: the steps of ``solve_ivp`` to rounding).
 
 Every integration runs under a budget (:class:`Budget`): at most ``max_evaluations``
 right-hand-side evaluations and ``max_seconds`` of wall time; past either it raises
