@@ -303,12 +303,13 @@ def test_hill_intervals_against_the_monodromy_zones():
     np.testing.assert_allclose(hill["S_hi"], mono["S_hi"], rtol=1e-6)
 
 
-def test_speed_ranges_S_follows_the_crank_speed():
+@pytest.mark.parametrize("omega_max", [None, 4200.0])     # 4200: the range ends in a stable gap
+def test_speed_ranges_S_follows_the_crank_speed(omega_max):
     from slidercrank.cases import THESIS_ROD as rod
     from slidercrank.rod import design
-    t = design.speed_ranges(rod.E, rod.I, rod.M3, rod.M4, rod.r, rod.L)
+    t = design.speed_ranges(rod.E, rod.I, rod.M3, rod.M4, rod.r, rod.L, omega_max=omega_max)
     t = t.frame if hasattr(t, "frame") else t
-    assert len(t) >= 5 and set(t.allowed) == {True, False}
+    assert len(t) >= 3 and set(t.allowed) == {True, False}
     # S is proportional to 1 / omega^2 (eq 39): S omega^2 is one constant; the fast end of a
     # range has the small S
     cS = t.S_lo.iloc[0] * t.omega_hi.iloc[0] ** 2
