@@ -166,6 +166,10 @@ def test_basins_frame_labels_follow_the_distance():
     assert list(b.columns) == ["phi0", "phidot0", "label", "distance"]
     assert len(b) == 9 and np.all(b["distance"] >= 0)
     np.testing.assert_array_equal(b["label"], np.where(b["distance"] < radius, 0, -1))
+    # a radius no state reaches in 20 periods: every state is "not settled" (-1)
+    tight = dm.basins(MD, 100.0, 0.5, [o], phi_range=(-0.3, 0.3), phidot_range=(-1.0, 1.0), n=3,
+                      periods=20, radius=1e-12)
+    assert np.all(tight["distance"] >= 1e-12) and np.all(tight["label"] == -1)
 
 
 def test_sweep_refuses_a_frequency_list_that_turns():
