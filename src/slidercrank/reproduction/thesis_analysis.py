@@ -187,7 +187,9 @@ def _S_of_omega(omega):
 
 @lru_cache(maxsize=None)
 def _full_peaks(S):
-    return main_peak_values(multibody.simulate(S, 1.0, 2.0, 12.0))
+    # two revolutions from the linear start: round-off is not amplified, so the cheaper Newton
+    # variant gives the same peaks (to ~1e-8 relative)
+    return main_peak_values(multibody.simulate(S, 1.0, 2.0, 12.0, newton="per_step"))
 
 
 @lru_cache(maxsize=None)

@@ -55,7 +55,7 @@ from .linear import (H_OMEGA_MAX, LinearResult, _linear_coefficients, _problem, 
                      _substeps, floquet_multipliers, linear_response)
 from .galerkin import _modal_stiffness
 from .model import _omega
-from .multibody_damping import _settings, rayleigh_beta
+from .multibody_damping import NEWTON, _settings, rayleigh_beta
 
 __all__ = ["physical_data", "main_peaks", "default_step_deg", "simulate", "MultibodyResult",
            "AXIAL_FORCES", "STARTS"]
@@ -156,6 +156,8 @@ class MultibodyResult:
         Axial strain ``|r'| - 1`` at the rod's material midpoint.
     wall_time : float
         Seconds spent in Exudyn's solver (information only).
+    newton : str
+        The Newton variant the run used (``newton`` of :func:`simulate`).
     """
 
     S: float
@@ -180,6 +182,7 @@ class MultibodyResult:
     curvature: np.ndarray
     axial_strain: np.ndarray
     wall_time: float
+    newton: str = "full"
 
     @property
     def curvature_x(self) -> np.ndarray:
@@ -229,7 +232,7 @@ def default_step_deg(S, Z):
 
 def simulate(S, Z, r, L, elements=8, revolutions=2, dtheta_deg=None, spectral_radius=0.9,
              start="linear", axial_stiffness_factor=1.0, eta=0.0, damp_axial=True,
-             rod: NeubauerRod = THESIS_ROD):
+             rod: NeubauerRod = THESIS_ROD, newton="full"):
     """Run the full flexible slider-crank in Exudyn (ANCF rod, driven crank, sliding piston).
 
     The crank is a rigid body whose angular velocity is held at ``omega`` by a velocity-level
@@ -281,6 +284,12 @@ def simulate(S, Z, r, L, elements=8, revolutions=2, dtheta_deg=None, spectral_ra
         stiffness; default) -- False leaves the axial vibration undamped.
     rod : NeubauerRod, optional
         E, I, area and M3 of the rod (default: the thesis's, p. 59).
+    newton : {"full", "per_step"}, optional
+        ``"full"`` (default): full Newton with Exudyn's dense solver.  ``"per_step"``: the
+        Jacobian once per step and sparse LU, to the same tolerances at about half the cost;
+        it agrees with ``"full"`` to ~1e-8 relative, so use it where round-off is not
+        amplified (damped runs, runs of a few revolutions), not for an undamped long run of a
+        parametrically unstable case, whose late revolutions depend on every last digit.
 
     Returns
     -------
@@ -306,6 +315,7 @@ def simulate(S, Z, r, L, elements=8, revolutions=2, dtheta_deg=None, spectral_ra
     if not isinstance(damp_axial, (bool, np.bool_)):
         raise ValueError(f"damp_axial must be True or False, got {damp_axial!r}")
     damp_axial = bool(damp_axial)
+    newton = choice("newton", newton, NEWTON)
     omega, M4 = physical_data(S, Z, r, L, rod)
 
     import exudyn as exu                     # imported here: heavy, and only this needs it
@@ -384,7 +394,7 @@ def simulate(S, Z, r, L, elements=8, revolutions=2, dtheta_deg=None, spectral_ra
     nsteps = int(round(revolutions * 360.0 / dtheta_deg))
     dtheta_deg = revolutions * 360.0 / nsteps            # the step actually used
     t_end = revolutions * 2 * PI / omega
-    ss = _settings(exu, nsteps, t_end, rho)
+    ss = _settings(exu, nsteps, t_end, rho, newton)
     t0 = time.perf_counter()
     try:
         ok = mbs.SolveDynamic(ss, solverType=exu.DynamicSolverType.GeneralizedAlpha)
@@ -412,4 +422,4 @@ def simulate(S, Z, r, L, elements=8, revolutions=2, dtheta_deg=None, spectral_ra
                            chord=chord, piston=B[:, 0],
                            pin_force_x=np.einsum("ij,ij->i", Fr, ex),
                            pin_force_y=np.einsum("ij,ij->i", Fr, ey), curvature=curv,
-                           axial_strain=strain, wall_time=wall)
+                           axial_strain=strain, wall_time=wall, newton=newton)

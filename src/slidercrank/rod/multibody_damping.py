@@ -33,17 +33,35 @@ from ..numerics import peaks as _peaks
 __all__ = ["rayleigh_beta", "first_bending_frequency", "free_decay", "FreeDecay"]
 
 PI = np.pi
+#: Newton variants of the Exudyn runs (``newton`` of :func:`slidercrank.rod.multibody.simulate`).
+NEWTON = ("full", "per_step")
 
 
-def _settings(exu, nsteps, t_end, rho):
+def _settings(exu, nsteps, t_end, rho, newton="full"):
     """Exudyn's generalized-alpha settings of every run of the rod: ``nsteps`` steps to ``t_end``
-    (s), spectral radius ``rho``, full Newton, sensors at every step, no files, one thread."""
+    (s), spectral radius ``rho``, sensors at every step, no files, one thread.
+
+    ``newton="full"``: full Newton (the Jacobian at every iteration) with the dense solver.
+    ``newton="per_step"``: the Jacobian once per step (Exudyn's modified Newton with
+    ``modifiedNewtonJacUpdatePerStep``, recomputed whenever the iteration contracts slowly) and
+    Eigen's sparse LU, to the same Newton tolerances at about half the cost; the responses agree
+    with full Newton to ~1e-8 relative (``tests/test_perf_rod.py``), which only a run that
+    amplifies round-off (an undamped run over many revolutions of a parametrically unstable
+    case) can turn into a visible difference.
+    """
     ss = exu.SimulationSettings()
     ss.timeIntegration.numberOfSteps = nsteps
     ss.timeIntegration.endTime = t_end
     ss.timeIntegration.verboseMode = 0
     ss.timeIntegration.generalizedAlpha.spectralRadius = rho
-    ss.timeIntegration.newton.useModifiedNewton = False
+    if newton == "full":
+        ss.timeIntegration.newton.useModifiedNewton = False
+    elif newton == "per_step":
+        ss.timeIntegration.newton.useModifiedNewton = True
+        ss.timeIntegration.newton.modifiedNewtonJacUpdatePerStep = True
+        ss.linearSolver.solverType = exu.LinearSolverType.EigenSparse
+    else:
+        raise ValueError(f"newton must be one of {NEWTON!r}, got {newton!r}")
     ss.solution.file.write = False
     ss.solution.sensors.writePeriod = t_end / nsteps
     ss.show.statistics = False

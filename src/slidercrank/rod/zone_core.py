@@ -80,6 +80,14 @@ def _D(modes):
 
 
 # -- monodromy (on the one Floquet core, slidercrank.floquet.core) --------------------------------------
+#: ``A(theta)`` values of every (Z, r, L, model, modes) case met in this process, by angle: the
+#: zone searches, charts and spectral radii of one case evaluate ``A`` at the same Magnus nodes,
+#: so each value is computed once (the same numbers, not recomputed); at most
+#: ``_A_CASES`` cases are kept.
+_A_VALUES: dict = {}
+_A_CASES = 64
+
+
 class _System:
     """One (Z, r, L, model, modes) case; ``A(theta)`` cached at the (fixed) Magnus nodes."""
 
@@ -87,7 +95,10 @@ class _System:
         self.Z, self.r, self.L, self.force, self.modes = Z, r, L, axial_force, modes
         self.D = _D(modes)
         self.steps = steps
-        self._cache = {}
+        key = (float(Z), float(r), float(L), axial_force, int(modes))
+        if key not in _A_VALUES and len(_A_VALUES) >= _A_CASES:
+            _A_VALUES.pop(next(iter(_A_VALUES)))          # the oldest case
+        self._cache = _A_VALUES.setdefault(key, {})
 
     def a(self, t):
         """``A(t)`` (N x N) at a scalar crank angle, cached."""

@@ -1,0 +1,67 @@
+"""The Newton variants of the rod's multibody runs: the Jacobian once per step with sparse LU must
+give the responses of full Newton with the dense solver (the same tolerances)."""
+import numpy as np
+import pytest
+
+from slidercrank.rod import multibody as mb
+from slidercrank.rod import multibody_damping as md
+
+
+def test_settings_of_the_two_variants():
+    import exudyn as exu
+    full = md._settings(exu, 100, 0.1, 0.9)
+    assert not full.timeIntegration.newton.useModifiedNewton
+    assert full.linearSolver.solverType == exu.LinearSolverType.EXUdense
+    fast = md._settings(exu, 100, 0.1, 0.9, "per_step")
+    assert fast.timeIntegration.newton.useModifiedNewton
+    assert fast.timeIntegration.newton.modifiedNewtonJacUpdatePerStep
+    assert fast.linearSolver.solverType == exu.LinearSolverType.EigenSparse
+    assert fast.timeIntegration.numberOfSteps == 100
+    assert fast.timeIntegration.newton.relativeTolerance == full.timeIntegration.newton.relativeTolerance
+
+
+@pytest.mark.parametrize("kw", [
+    # parametrically unstable case (growth amplifies every difference), undamped
+    dict(S=0.11, Z=1.0, elements=8, dtheta_deg=0.5, revolutions=4),
+    # damped, coarse
+    dict(S=0.11, Z=1.0, eta=0.02, elements=4, dtheta_deg=1.0, revolutions=6),
+    # nearly inextensible rod (the stiffest Newton problem of the book)
+    dict(S=0.11, Z=1.0, axial_stiffness_factor=100.0, elements=8, dtheta_deg=0.5, revolutions=2),
+    # Table 1's neighbourhood, default step
+    dict(S=0.2, Z=1.0),
+])
+def test_same_response_as_full_newton_dense(kw):
+    fast = mb.simulate(r=2.0, L=12.0, newton="per_step", **kw)
+    ref = mb.simulate(r=2.0, L=12.0, **kw)
+    assert fast.theta.shape == ref.theta.shape
+    scale = np.max(np.abs(ref.midspan))
+    assert np.max(np.abs(fast.midspan - ref.midspan)) <= 1e-7 * scale
+    kscale = np.max(np.abs(ref.curvature))
+    assert np.max(np.abs(fast.curvature - ref.curvature)) <= 1e-7 * kscale
+    assert np.max(np.abs(fast.pin_force_y - ref.pin_force_y)) <= 1e-6 * np.max(np.abs(ref.pin_force_y))
+    p_fast, p_ref = mb.main_peaks(fast.theta, fast.midspan), mb.main_peaks(ref.theta, ref.midspan)
+    np.testing.assert_allclose(p_fast.value, p_ref.value, rtol=1e-7, atol=0)
+
+
+def test_per_step_is_recorded_and_full_is_the_default():
+    fast = mb.simulate(0.2, 1.0, 2.0, 12.0, revolutions=0.25, newton="per_step")
+    slow = mb.simulate(0.2, 1.0, 2.0, 12.0, revolutions=0.25)
+    assert fast.newton == "per_step" and slow.newton == "full"
+
+
+@pytest.mark.parametrize("bad", ["modified", "", None, True, 1.0, ["full"]])
+def test_newton_bad_input(bad):
+    with pytest.raises(ValueError, match="newton must be one of"):
+        mb.simulate(0.2, 1.0, 2.0, 12.0, revolutions=0.25, newton=bad)
+
+
+def test_full_steady_state_newton_bad_input():
+    from slidercrank.rod import multibody_long as ml
+    with pytest.raises(ValueError, match="newton must be one of"):
+        ml.full_steady_state(0.2, 1.0, 2.0, 12.0, elements=4, newton="fast")
+
+
+def test_settings_refuse_unknown_newton():
+    import exudyn as exu
+    with pytest.raises(ValueError, match="newton must be one of"):
+        md._settings(exu, 10, 0.1, 0.9, "quasi")
