@@ -422,3 +422,11 @@ def test_solve_problem_bad_input(problem, kwargs, match):
              "Z0": RodProblem(0.2, 0.0, 2.0, 12.0)}
     with pytest.raises(ValueError, match=match):
         fem.solve(cases.get(problem, problem) if isinstance(problem, str) else problem, **kwargs)
+
+
+@pytest.mark.filterwarnings("error::RuntimeWarning")
+def test_unstable_case_is_refused_with_the_reason():
+    # S far below the static limit Z / pi^2: the Newmark solution grows without bound; the user
+    # gets the ValueError naming the limit, not numpy's overflow warning
+    with pytest.raises(ValueError, match="^the Newmark solution is not finite: the case is unstable"):
+        fem.solve_fem(0.0005, 1.0, 2.0, L, elements=4, steps_per_rev=90, revolutions=30)

@@ -339,12 +339,15 @@ def solve_fem(S, Z, r, L, axial="thesis", elements=16, steps_per_rev=720, revolu
     richardson, dense = flag("richardson", richardson), flag("dense", dense)
     mats = fem_matrices(E, L)
     steps = N * revolutions
-    theta, q, vm, am = _newmark(S, Z, r, L, axial, mats, k, steps, 2 * PI / N, dense)
-    if richardson:
-        _, q2, vm2, am2 = _newmark(S, Z, r, L, axial, mats, k, 2 * steps, PI / N, dense)
-        q = (4.0 * q2[::2] - q) / 3.0
-        vm = (4.0 * vm2[::2] - vm) / 3.0
-        am = (4.0 * am2[::2] - am) / 3.0
+    # an unstable case overflows: let it reach the finiteness check below (a ValueError naming
+    # the static limit) instead of surfacing as numpy's overflow RuntimeWarning
+    with np.errstate(over="ignore", invalid="ignore"):
+        theta, q, vm, am = _newmark(S, Z, r, L, axial, mats, k, steps, 2 * PI / N, dense)
+        if richardson:
+            _, q2, vm2, am2 = _newmark(S, Z, r, L, axial, mats, k, 2 * steps, PI / N, dense)
+            q = (4.0 * q2[::2] - q) / 3.0
+            vm = (4.0 * vm2[::2] - vm) / 3.0
+            am = (4.0 * am2[::2] - am) / 3.0
     if not (np.all(np.isfinite(q)) and np.all(np.isfinite(vm))):
         raise ValueError("the Newmark solution is not finite: the case is unstable at this "
                          "resolution (check S against the static limit Z < pi^2 S)")
