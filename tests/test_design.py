@@ -128,3 +128,13 @@ def test_static_speed_parameter():
         design.static_speed_parameter(-1.0)
     with pytest.raises(ValueError, match="r must be < L"):
         design.static_speed_parameter(1.0, r=3.0, L=2.0)
+
+
+def test_no_zero_width_range_at_the_window_end():
+    # a zone running past omega_max is clipped there; the rounding of sqrt(cS / S) must not leave
+    # a stable range of zero width [omega_max, omega_max] after it
+    sr = design.speed_ranges(*ROD, omega_max=4000.0)
+    widths = sr.frame.omega_hi - sr.frame.omega_lo
+    assert widths.min() > 1e-6 * 4000.0
+    assert sr.frame.omega_hi.iloc[-1] == pytest.approx(4000.0, rel=1e-12)
+    assert not sr.frame.allowed.iloc[-1]        # the window ends inside the k = 2 zone

@@ -202,15 +202,18 @@ def speed_ranges(E, I, M3, M4, r, L, omega_min=None, omega_max=None, axial_force
         rows.append(dict(omega_lo=w(z.S_hi), omega_hi=w(z.S_lo), allowed=False, reason=reason,
                          k=int(z.k), max_multiplier=float(z.max_multiplier), S_lo=z.S_lo, S_hi=z.S_hi))
     rows.sort(key=lambda x: x["omega_lo"])
+    # zone edges clipped to the window come back through sqrt(cS / S) with rounding: a gap of
+    # a few ulps is not a stable range
+    gap = 1e-12 * omega_max
     full, start = [], omega_min
     for row in rows:
-        if row["omega_lo"] > start:
+        if row["omega_lo"] > start + gap:
             full.append(dict(omega_lo=start, omega_hi=row["omega_lo"], allowed=True,
                              reason="stable", k=-1, max_multiplier=np.nan,
                              S_lo=cS / row["omega_lo"] ** 2, S_hi=cS / start**2))
         full.append(row)
         start = max(start, row["omega_hi"])
-    if start < omega_max:
+    if start < omega_max - gap:
         full.append(dict(omega_lo=start, omega_hi=omega_max, allowed=True, reason="stable", k=-1,
                          max_multiplier=np.nan, S_lo=cS / omega_max**2, S_hi=cS / start**2))
     frame = pd.DataFrame(full)
