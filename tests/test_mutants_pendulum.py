@@ -11,7 +11,7 @@ import pytest
 
 from slidercrank.pendulum import fullperiod as fp
 from slidercrank.pendulum import harmonic_balance as hb
-from slidercrank.pendulum import ritz
+from slidercrank.pendulum import ritz, variants
 from slidercrank.pendulum.ritz import paper_model
 
 M = paper_model()
@@ -299,3 +299,20 @@ def test_variant_branch_frame_columns():
     f = v.to_frame()
     assert "method" in f.columns and set(f["method"]) == {"quartic"}
     assert np.all(f["F0"] == 100.0)
+
+
+def test_root_exactly_on_a_scan_point_is_found():
+    M = paper_model()
+    F0, method, n_scan = 100.0, "exact_average", 60
+    grid = np.linspace(variants.B_MAX / n_scan, variants.B_MAX, n_scan)
+    b = grid[7]
+    w1 = M.linear_modes().frequencies[0]
+    # the frequency of the branch at amplitude b, computed the way the scan computes it, so that
+    # the scan value at grid[7] is exactly 0.0
+    rf = float(variants.variant_response(M, F0, np.array([b]), method).rf[0])
+    s = float(variants._w2(M, np.array(b), F0, method)[0])
+    assert np.sqrt(s) / w1 - rf == 0.0
+    roots = variants.variant_amplitudes(M, F0, rf, method, n_scan=n_scan)
+    assert np.any(np.abs(roots - b) < 1e-9), roots
+    # and only once (a bracket test with <= 0 would also return it from both neighbours)
+    assert np.all(np.diff(roots) > 1e-9), roots

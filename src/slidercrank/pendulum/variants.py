@@ -229,10 +229,10 @@ def variant_amplitudes(model, F0, rf, method, n_scan=600) -> np.ndarray:
 
     grid = np.linspace(B_MAX / n_scan, B_MAX, n_scan)
     vals = np.array([f(b) for b in grid])
-    roots = []
+    roots = list(grid[vals == 0.0])          # a root on a scan point has no strict sign change
     for i in np.flatnonzero(np.sign(vals[:-1]) * np.sign(vals[1:]) < 0):
         r, info = brentq(f, grid[i], grid[i + 1], xtol=1e-13, full_output=True)
         if not info.converged:
             raise RuntimeError(f"variant_amplitudes ({method}): brentq did not converge: {info.flag}")
         roots.append(r)
-    return _ro(roots)
+    return _ro(sorted(roots))
