@@ -75,6 +75,8 @@ TEST_SELECTION = (
     "tests/test_bad_input_core.py", "tests/test_bad_input_pendulum.py",
     "tests/test_pendulum_bad_input_new.py", "tests/test_regressions.py", "tests/test_properties.py",
     "tests/test_mutants_rod.py", "tests/test_mutants_pendulum.py",
+    "tests/test_bifurcation_tilted.py", "tests/test_perf_pend.py", "tests/test_extreme_inputs.py",
+    "tests/test_boundary_checks.py",
 )
 
 #: the integration tests of 4 s and more (each would be run for every surviving mutant it reaches);
