@@ -286,7 +286,8 @@ def simulate(S, Z, r, L, elements=8, revolutions=2, dtheta_deg=None, spectral_ra
         E, I, area and M3 of the rod (default: the thesis's, p. 59).
     newton : {"full", "per_step"}, optional
         ``"full"`` (default): full Newton with Exudyn's dense solver.  ``"per_step"``: the
-        Jacobian once per step and sparse LU, to the same tolerances at about half the cost;
+        Jacobian once per step and sparse LU, to the same tolerances at a lower cost
+        (``benchmarks/bench_multibody_newton.py``);
         it agrees with ``"full"`` to ~1e-8 relative, so use it where round-off is not
         amplified (damped runs, runs of a few revolutions), not for an undamped long run of a
         parametrically unstable case, whose late revolutions depend on every last digit.

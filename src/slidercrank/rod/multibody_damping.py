@@ -44,7 +44,8 @@ def _settings(exu, nsteps, t_end, rho, newton="full"):
     ``newton="full"``: full Newton (the Jacobian at every iteration) with the dense solver.
     ``newton="per_step"``: the Jacobian once per step (Exudyn's modified Newton with
     ``modifiedNewtonJacUpdatePerStep``, recomputed whenever the iteration contracts slowly) and
-    Eigen's sparse LU, to the same Newton tolerances at about half the cost; the responses agree
+    Eigen's sparse LU, to the same Newton tolerances at a lower cost (a quarter to a third less
+    CPU in the book's runs, ``benchmarks/bench_multibody_newton.py``); the responses agree
     with full Newton to ~1e-8 relative (``tests/test_perf_rod.py``), which only a run that
     amplifies round-off (an undamped run over many revolutions of a parametrically unstable
     case) can turn into a visible difference.
