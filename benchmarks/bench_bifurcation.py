@@ -5,6 +5,8 @@ period-doubling point detected and located by augmented Newton), against a plain
 shooting: scipy fsolve (finite-difference Jacobian) on solve_ivp DOP853 flows, a fixed grid,
 natural parameter, no stability, no detection, one forced curve of 40 points (three would take
 minutes)."""
+import warnings
+
 import numpy as np
 from run import Benchmark
 from scipy.integrate import solve_ivp
@@ -36,6 +38,17 @@ def _flow_scipy(y0, w, F0):
 
 
 def baseline():
+    # natural-parameter fsolve cannot pass the folds: near the resonance it stops "not making
+    # good progress"; counted and reported (its time is a lower bound for the plain method)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", RuntimeWarning)
+        out = _baseline()
+    bad = sum(issubclass(w.category, RuntimeWarning) for w in caught)
+    print(f"  (baseline: fsolve reported no convergence {bad} times out of 60 solves)", flush=True)
+    return out
+
+
+def _baseline():
     out = []
     z = np.array([0.0, W1])
     for phi in PHI:
