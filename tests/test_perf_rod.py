@@ -65,3 +65,22 @@ def test_settings_refuse_unknown_newton():
     import exudyn as exu
     with pytest.raises(ValueError, match="newton must be one of"):
         md._settings(exu, 10, 0.1, 0.9, "quasi")
+
+
+def test_shared_A_values_give_the_same_numbers_and_stay_bounded():
+    from slidercrank.rod import zone_core as zc
+    from slidercrank.rod import zones as zn
+    S = np.linspace(0.09, 0.14, 11)
+    zc._A_VALUES.clear()
+    cold = zn.spectral_radius(S, 1.0, axial_force="exact", eta=0.01)
+    assert len(zc._A_VALUES) == 1
+    warm = zn.spectral_radius(S, 1.0, axial_force="exact", eta=0.01)
+    np.testing.assert_array_equal(cold, warm)
+    # a fresh system evaluating A itself, without the shared values
+    sysm = zc._sys(1.0, 2.0, 12.0, "exact", 1)
+    sysm._cache = {}
+    M = sysm.monodromy(S, 0.01)
+    np.testing.assert_array_equal(np.max(np.abs(np.linalg.eigvals(M)), axis=-1), warm)
+    for Z in np.linspace(0.5, 2.0, zc._A_CASES + 5):
+        zc._sys(float(Z), 2.0, 12.0, "thesis", 1).a(0.3)
+    assert len(zc._A_VALUES) == zc._A_CASES
