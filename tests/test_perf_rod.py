@@ -84,3 +84,39 @@ def test_shared_A_values_give_the_same_numbers_and_stay_bounded():
     for Z in np.linspace(0.5, 2.0, zc._A_CASES + 5):
         zc._sys(float(Z), 2.0, 12.0, "thesis", 1).a(0.3)
     assert len(zc._A_VALUES) == zc._A_CASES
+
+
+def _rk4_loop(A, F, h, nsteps, sub, m):
+    """The plain RK4 recursion of q'' = F - A q (grid points and midpoints of A, F)."""
+    q, v = np.zeros(m), np.zeros(m)
+    out = [q]
+    for k in range(nsteps):
+        a0, a1, a2 = A[2 * k], A[2 * k + 1], A[2 * k + 2]
+        f0, f1, f2 = F[2 * k], F[2 * k + 1], F[2 * k + 2]
+        k1q, k1v = v, f0 - a0 @ q
+        k2q, k2v = v + 0.5 * h * k1v, f1 - a1 @ (q + 0.5 * h * k1q)
+        k3q, k3v = v + 0.5 * h * k2v, f1 - a1 @ (q + 0.5 * h * k2q)
+        k4q, k4v = v + h * k3v, f2 - a2 @ (q + h * k3q)
+        q = q + h / 6 * (k1q + 2 * k2q + 2 * k3q + k4q)
+        v = v + h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v)
+        if (k + 1) % sub == 0:
+            out.append(q)
+    return np.array(out)
+
+
+@pytest.mark.parametrize("kw", [
+    dict(S=0.11, Z=1.0, axial_force="exact", modes=3, revolutions=3),     # more than one chunk
+    dict(S=0.082, Z=1.0, axial_force="exact", modes=1, revolutions=4),    # unstable: growth
+    dict(S=0.2, Z=1.5, axial_force="thesis", modes=2, revolutions=1, dtheta_deg=1.0),  # substeps
+])
+def test_linear_response_is_the_plain_rk4_recursion(kw):
+    from slidercrank.rod import linear
+    res = linear.linear_response(r=2.0, L=12.0, **kw)
+    h = res.dtheta_deg * np.pi / 180 / res.substeps
+    nsteps = (res.theta.size - 1) * res.substeps
+    half = np.arange(2 * nsteps + 1) * (h / 2)
+    A, F = linear._linear_coefficients(half, kw["S"], kw["Z"], 2.0, 12.0, kw["axial_force"],
+                                       kw["modes"], False)
+    ref = _rk4_loop(A, F, h, nsteps, res.substeps, kw["modes"])
+    assert nsteps > 0 and res.q.shape == ref.T.shape
+    np.testing.assert_allclose(res.q, ref.T, rtol=0, atol=1e-12 * np.max(np.abs(ref)))

@@ -239,6 +239,20 @@ def solve(problem, axial_force="exact", modes=3, centripetal=False, revolutions=
     return _linear_response(problem, model, axial_force, modes, centripetal, revolutions, nout)
 
 
+#: RK4 steps whose affine maps are formed together (bounds the memory of many modes).
+_CHUNK = 2048
+
+
+def _rk4_matrix(A, F, idx, m):
+    """``[[0, I, 0], [-A, 0, F], [0, 0, 0]]`` at the coefficient rows ``idx``: the linear
+    equation ``q'' = F - A q`` as ``y' = M y`` for ``y = (q, v, 1)``."""
+    M = np.zeros((idx.size, 2 * m + 1, 2 * m + 1))
+    M[:, :m, m:2 * m] = np.eye(m)
+    M[:, m:2 * m, :m] = -A[idx]
+    M[:, m:2 * m, -1] = F[idx]
+    return M
+
+
 def _linear_response(p, *options):
     with overflow_is_error(S=p.S, Z=p.Z, r=p.r, L=p.L):
         return _linear_case(p, *options)
@@ -253,21 +267,26 @@ def _linear_case(p, model, name, modes, centripetal, revolutions, nout):
     h = H / sub
     half = np.arange(2 * nsteps + 1) * (h / 2)          # grid and midpoints for RK4
     A, F = _linear_coefficients(half, S, Z, r, L, model, modes, centripetal)
-    q = np.zeros(modes)
-    v = np.zeros(modes)
-    Q = np.empty((nout + 1, modes))
-    Q[0] = q
-    for k in range(nsteps):
-        a0, a1, a2 = A[2 * k], A[2 * k + 1], A[2 * k + 2]
-        f0, f1, f2 = F[2 * k], F[2 * k + 1], F[2 * k + 2]
-        k1q, k1v = v, f0 - a0 @ q
-        k2q, k2v = v + 0.5 * h * k1v, f1 - a1 @ (q + 0.5 * h * k1q)
-        k3q, k3v = v + 0.5 * h * k2v, f1 - a1 @ (q + 0.5 * h * k2q)
-        k4q, k4v = v + h * k3v, f2 - a2 @ (q + h * k3q)
-        q = q + h / 6 * (k1q + 2 * k2q + 2 * k3q + k4q)
-        v = v + h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v)
-        if (k + 1) % sub == 0:
-            Q[(k + 1) // sub] = q
+    m = modes
+    n = 2 * m + 1                                  # the affine state y = (q, v, 1)
+    y = np.zeros(n)
+    y[-1] = 1.0
+    Q = np.empty((nout + 1, m))
+    Q[0] = 0.0
+    # RK4 of the linear equation is an affine map per step, y_{k+1} = T_k y_k: the maps of a
+    # chunk of steps are formed at once (batched products), then applied in turn
+    for k0 in range(0, nsteps, _CHUNK):
+        ks = np.arange(k0, min(nsteps, k0 + _CHUNK))
+        M0, M1, M2 = (_rk4_matrix(A, F, j, m) for j in (2 * ks, 2 * ks + 1, 2 * ks + 2))
+        eye = np.broadcast_to(np.eye(n), M0.shape)
+        K2 = M1 @ (eye + 0.5 * h * M0)
+        K3 = M1 @ (eye + 0.5 * h * K2)
+        K4 = M2 @ (eye + h * K3)
+        T = eye + h / 6 * (M0 + 2 * K2 + 2 * K3 + K4)
+        for j, k in enumerate(ks):
+            y = T[j] @ y
+            if (k + 1) % sub == 0:
+                Q[(k + 1) // sub] = y[:m]
     theta = half[:: 2 * sub]
     jj = np.arange(1, modes + 1)
     midspan = Q @ np.sin(jj * PI / 2)
