@@ -37,6 +37,8 @@ from pathlib import Path
 import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
+#: thread-count variables of the BLAS libraries numpy and scipy may use
+BLAS_THREADS = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
 BUILD = ROOT / "_build"
 CACHE = BUILD / ".jupyter_cache"
 CONFIG = BUILD / "_config_book.yml"
@@ -176,6 +178,11 @@ def main(argv: list[str]) -> int:
     # the kernels inherit this: presentation.glue.in_book_build() (as under presentation._sphinx)
     from slidercrank.presentation.glue import BOOK_BUILD_ENV
     os.environ[BOOK_BUILD_ENV] = "1"
+    # ``jobs`` kernels already share the cores: BLAS threads of their own would only oversubscribe
+    # them (measured: the stability page 22.4 -> 17.1 s CPU with one thread), and one thread per
+    # kernel makes the arithmetic independent of the machine's core count
+    for var in BLAS_THREADS:
+        os.environ.setdefault(var, "1")
 
     cache = get_cache(str(CACHE))
     pages = notebooks()

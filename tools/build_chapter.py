@@ -16,6 +16,7 @@ does not exist, still fails.  ``--strict`` allows nothing (plain ``-W``).
 """
 from __future__ import annotations
 
+import os
 import re
 import shutil
 import subprocess
@@ -156,7 +157,12 @@ def main(argv: list[str]) -> int:
     if strict:
         cmd.insert(-2, "-W")
     print(" ".join(cmd), flush=True)
-    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    # one BLAS thread per kernel, as in the whole-book build (tools/build_book.py): the same
+    # arithmetic, so a chapter built alone shows the numbers of the book
+    env = dict(os.environ)
+    for var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+        env.setdefault(var, "1")
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
     lines = []
     for line in proc.stdout:
         sys.stdout.write(line)
