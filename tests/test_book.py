@@ -14,6 +14,8 @@ import pytest
 import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "tools"))
+from build_book import toc_files  # noqa: E402  (the one reading of _toc.yml)
 JB = str(Path(sys.executable).parent / "jupyter-book")
 FLAGS = ["--all", "-W", "-n", "--keep-going"]
 HEADER = """---
@@ -32,13 +34,6 @@ kernelspec:
 pytestmark = pytest.mark.book
 
 
-def toc_files(toc: dict) -> list[str]:
-    files = [toc["root"]]
-    for part in toc.get("parts", [{"chapters": toc.get("chapters", [])}]):
-        for ch in part.get("chapters", []):
-            files.append(ch["file"])
-            files.extend(s["file"] for s in ch.get("sections", []))
-    return files
 
 
 def tiny_book(tmp_path: Path, cell: str) -> Path:

@@ -222,12 +222,8 @@ def _integrate_compiled(Y, t_bound, model, w, F0, use_sin, atol, budget, what, t
                 f"({nfev} evaluations, stopped at tau = {t:.6g})")
 
 
-def _quarter(model, y0, w, F0, quad, budget=DEFAULT_BUDGET):
-    """Integrate over a quarter period; return y, P = dy/dy0, dy/dw, Fourier quadratures.
-
-    Compiled (:func:`_integrate_compiled`): the same steps as :func:`_quarter_scipy` to
-    rounding, DOP853 at rtol ``RTOL``, atol ``_ATOL_AUG``.
-    """
+def _quarter_start(y0, w):
+    """The augmented start: state ``y0``, sensitivities ``[I | 0]`` (4 x 5), quadratures 0."""
     if not (np.all(np.isfinite(y0)) and math.isfinite(w) and w > 0):
         raise RuntimeError(f"quarter-period integration from a non-finite state or frequency "
                            f"(y0 = {list(y0)!r}, omega = {w!r})")
@@ -236,6 +232,16 @@ def _quarter(model, y0, w, F0, quad, budget=DEFAULT_BUDGET):
     S0 = np.zeros((4, 5))
     S0[:, :4] = np.eye(4)
     Y[4:24] = S0.ravel()
+    return Y
+
+
+def _quarter(model, y0, w, F0, quad, budget=DEFAULT_BUDGET):
+    """Integrate over a quarter period; return y, P = dy/dy0, dy/dw, Fourier quadratures.
+
+    Compiled (:func:`_integrate_compiled`): the same steps as :func:`_quarter_scipy` to
+    rounding, DOP853 at rtol ``RTOL``, atol ``_ATOL_AUG``.
+    """
+    Y = _quarter_start(y0, w)
     _integrate_compiled(Y, QUARTER, model, w, F0, quad == "sin", _ATOL_AUG, budget,
                         f"quarter period at omega = {w:.6g} rad/s")
     S = Y[4:24].reshape(4, 5)
@@ -245,14 +251,7 @@ def _quarter(model, y0, w, F0, quad, budget=DEFAULT_BUDGET):
 def _quarter_scipy(model, y0, w, F0, quad, budget=DEFAULT_BUDGET):
     """:func:`_quarter` by ``scipy.integrate.solve_ivp`` and the Python right-hand side
     :func:`_aug_rhs` (the reference the compiled integration is tested against)."""
-    if not (np.all(np.isfinite(y0)) and math.isfinite(w) and w > 0):
-        raise RuntimeError(f"quarter-period integration from a non-finite state or frequency "
-                           f"(y0 = {list(y0)!r}, omega = {w!r})")
-    Y0 = np.zeros(26)
-    Y0[:4] = y0
-    S0 = np.zeros((4, 5))
-    S0[:, :4] = np.eye(4)
-    Y0[4:24] = S0.ravel()
+    Y0 = _quarter_start(y0, w)
     # the orbit and its Fourier quadratures at atol 1e-12; the variational entries (only
     # Newton's Jacobian and the multipliers use them) at 1e-9, which saves steps
     rhs = budget._wrap(_aug_rhs(model, w, F0, quad), f"quarter period at omega = {w:.6g} rad/s")
