@@ -415,6 +415,9 @@ def test_solve_problem_is_solve_fem():
     ("eta", {}, "problem.eta must be 0"),
     ("ok", {"steps": 10}, "options must be options of solve_fem"),
     ("Z0", {}, "Z must be"),
+    (None, {}, "problem must be a RodProblem"),
+    ("ok", {"axial": "nope"}, "axial must be one of"),
+    ("ok", {"axial": 3.0}, "axial must be"),
 ])
 def test_solve_problem_bad_input(problem, kwargs, match):
     from slidercrank.rod.model import RodProblem
