@@ -46,15 +46,15 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from .._validate import (broadcast, choice, finite, integer_at_least, not_boolean, overflow_is_error,
-                         positive, scalar)
+from .._validate import (broadcast, choice, finite, integer_at_least, overflow_is_error, positive,
+                         scalar)
 from ..mechanism.kinematics import SliderCrank
 from ..numerics.peaks import _peak_records
 from . import axial as _axial
 from .fd1963 import (SchemeModes, _fd_coefficients, _neubauer1963,  # noqa: F401  (re-exported)
                      _neubauer1963_dense, scheme_equivalent_mode, scheme_mode_properties)
 from .galerkin import _core
-from .model import RodProblem, _own_arrays
+from .model import RodProblem, _own_arrays, _own_case
 
 __all__ = ["solve_beam", "solve", "BeamSolution", "axial_force", "EQUATIONS", "SCHEMES", "mass_ratio"]
 
@@ -182,12 +182,8 @@ class BeamSolution:
     axial_force: str = ""
 
     def __post_init__(self):
-        for k in ("theta", "x", "w"):
-            not_boolean(k, getattr(self, k))  # (a float conversion would read True as 1.0)
         _own_arrays(self, ("theta", "x", "w"), float, finite=("theta", "x", "w"))
-        p = RodProblem(S=self.S, Z=self.Z, r=self.r, L=self.L)
-        for k in ("S", "Z", "r", "L"):
-            object.__setattr__(self, k, getattr(p, k))
+        _own_case(self)
         object.__setattr__(self, "dtheta_deg",
                            float(positive("dtheta_deg", scalar("dtheta_deg", self.dtheta_deg))))
         choice("equation", self.equation, EQUATIONS + _axial.NAMES)

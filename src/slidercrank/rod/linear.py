@@ -23,13 +23,13 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from .._validate import (choice, flag, in_range, integer_at_least, not_boolean, overflow_is_error,
-                         positive, scalar)
+from .._validate import (choice, flag, in_range, integer_at_least, overflow_is_error, positive,
+                         scalar)
 from ..floquet import core as floquet
 from ..numerics.peaks import main_peaks
 from . import axial as _axial
 from .galerkin import _bending, _core, _first_order, mode_numbers
-from .model import RodProblem, _own_arrays
+from .model import RodProblem, _own_arrays, _own_case
 
 __all__ = ["linear_response", "solve", "floquet_multipliers", "LinearResult", "H_OMEGA_MAX"]
 
@@ -84,12 +84,8 @@ class LinearResult:
     substeps: int = 1
 
     def __post_init__(self):
-        for k in ("theta", "q", "midspan"):
-            not_boolean(k, getattr(self, k))  # (a float conversion would read True as 1.0)
         _own_arrays(self, ("theta", "q", "midspan"), float, finite=("theta", "q", "midspan"))
-        p = RodProblem(S=self.S, Z=self.Z, r=self.r, L=self.L)
-        for k in ("S", "Z", "r", "L"):
-            object.__setattr__(self, k, getattr(p, k))
+        _own_case(self)
         choice("axial_force", self.axial_force, _axial.NAMES)
         integer_at_least("modes", self.modes, 1)
         integer_at_least("substeps", self.substeps, 1)

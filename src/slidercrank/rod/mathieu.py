@@ -28,7 +28,7 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from .._validate import (broadcast, choice, finite, integer_at_least, nonnegative, not_boolean,
+from .._validate import (broadcast, choice, finite, integer_at_least, nonnegative,
                          overflow_is_error, positive, scalar, text)
 from ..floquet import core as floquet
 from .galerkin import _bending, _damping_diag, _modal_stiffness, _uniform
@@ -282,13 +282,12 @@ class StabilityChart:
     method: str
 
     def __post_init__(self):
-        for k in ("S", "Z", "trace", "spectral_radius"):
-            not_boolean(k, getattr(self, k))
         stable = self.stable
         if not isinstance(stable, np.ndarray) or stable.dtype.kind != "b":
             raise ValueError(f"stable must be a boolean array, got {type(stable).__name__} "
                              f"{getattr(stable, 'dtype', '')}")
-        _own_arrays(self, ("S", "Z", "trace", "spectral_radius", "stable"), finite=("S", "Z"))
+        _own_arrays(self, ("S", "Z", "trace", "spectral_radius", "stable"), finite=("S", "Z"),
+                    boolean=("stable",))
         S, Z = _grid_1d("S", self.S), _grid_1d("Z", self.Z)
         positive("S", S)
         nonnegative("Z", Z)

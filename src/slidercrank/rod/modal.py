@@ -42,7 +42,7 @@ import pandas as pd
 from scipy.integrate import solve_ivp
 
 from .._validate import (broadcast, choice, crank_rod, finite, flag, integer_at_least, nonnegative,
-                         not_boolean, positive, scalar)
+                         positive, scalar)
 from ..floquet import core as floquet
 from ..mechanism.kinematics import check_crank
 from ..numerics.peaks import _peak_records
@@ -157,8 +157,6 @@ class ModalResponse:
     axial_force: str = "thesis"
 
     def __post_init__(self):
-        for k in ("n", "S", "Z", "eta", "r", "L", "theta", "q", "dq", "spectral_radius"):
-            not_boolean(k, getattr(self, k))
         if not (isinstance(self.static_limit_exceeded, (bool, np.bool_)) or (
                 isinstance(self.static_limit_exceeded, np.ndarray)
                 and self.static_limit_exceeded.dtype.kind == "b")):
@@ -166,7 +164,7 @@ class ModalResponse:
                              f"{self.static_limit_exceeded!r}")
         _own_arrays(self, ("n", "S", "Z", "eta", "r", "L", "theta", "q", "dq",
                            "static_limit_exceeded", "spectral_radius"),
-                    finite=("theta", "q", "dq"))
+                    finite=("theta", "q", "dq"), boolean=("static_limit_exceeded",))
         for k in ("n", "S", "Z", "eta", "r", "L"):
             finite(k, getattr(self, k))
         positive("S", self.S)

@@ -21,17 +21,21 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .._validate import finite, nonnegative, positive
+from .._validate import finite, nonnegative, not_boolean, positive
 from ..cases import NeubauerCase, NeubauerRod
 from ..mechanism.kinematics import check_crank
 
 __all__ = ["RodProblem"]
 
 
-def _own_arrays(obj, names, dtype=None, finite=()):
+def _own_arrays(obj, names, dtype=None, finite=(), boolean=()):
     """Replace the array fields ``names`` of a frozen result by read-only copies: a result owns
     its arrays (never a view of the caller's input, never changed afterwards).  Every field must
-    be numeric, those in ``finite`` also free of NaN and inf, and ``theta`` (if listed) 1-D."""
+    be numeric and, unless listed in ``boolean``, not boolean (a float conversion would read
+    ``True`` as 1.0); those in ``finite`` also free of NaN and inf, ``theta`` (if listed) 1-D."""
+    for k in names:
+        if k not in boolean:
+            not_boolean(k, getattr(obj, k))
     for k in names:
         try:
             a = np.array(getattr(obj, k), dtype=dtype)
@@ -45,6 +49,14 @@ def _own_arrays(obj, names, dtype=None, finite=()):
             raise ValueError(f"theta must be a 1-D array of crank angles, got shape {a.shape}")
         a.setflags(write=False)
         object.__setattr__(obj, k, a)
+
+
+def _own_case(obj):
+    """Validate a result's ``S, Z, r, L`` as a :class:`RodProblem` does and store them as the
+    floats it keeps."""
+    p = RodProblem(S=obj.S, Z=obj.Z, r=obj.r, L=obj.L)
+    for k in ("S", "Z", "r", "L"):
+        object.__setattr__(obj, k, getattr(p, k))
 
 
 def _S(E, I, M3, L, omega):
