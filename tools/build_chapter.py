@@ -23,6 +23,9 @@ import subprocess
 import sys
 from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from build_book import BLAS_THREADS  # noqa: E402  (the one list, as in the whole-book build)
+
 ROOT = Path(__file__).resolve().parents[1]
 
 # warnings a lone build cannot avoid when the target is in another chapter
@@ -160,7 +163,7 @@ def main(argv: list[str]) -> int:
     # one BLAS thread per kernel, as in the whole-book build (tools/build_book.py): the same
     # arithmetic, so a chapter built alone shows the numbers of the book
     env = dict(os.environ)
-    for var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    for var in BLAS_THREADS:
         env.setdefault(var, "1")
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
     lines = []

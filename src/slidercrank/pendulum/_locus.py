@@ -39,16 +39,15 @@ def _locus_residual(model, z, kind, b, c, n):
 def follow(model, o, kind, F0_min, F0_max, h, max_steps) -> pd.DataFrame:
     """Both ways from the located orbit ``o`` of a ``kind`` point (arguments validated by the
     caller); the reason each way ended is in ``.attrs["reasons"]``."""
-    point_kind = kind
     wL1 = float(model.linear_modes().frequencies[0])
     z0 = np.concatenate((o.y0, [o.omega, np.log(o.F0)]))
-    *_, A0 = _system(model, z0[:5], o.F0, point_kind, True, None, None, o.n_steps)
+    *_, A0 = _system(model, z0[:5], o.F0, kind, True, None, None, o.n_steps)
     U, _, Vt = np.linalg.svd(A0)
     b, c = U[:, -1], Vt[-1]
     rows, reasons = [], {}
     for side in (-1, 1):
         z, n = z0.copy(), o.n_steps
-        G, J = _locus_residual(model, z, point_kind, b, c, n)
+        G, J = _locus_residual(model, z, kind, b, c, n)
         t = np.linalg.svd(J)[2][-1]
         t = t if np.sign(t[5]) == side else -t
         pts, reason, step = [], f"max_steps = {max_steps} reached", h
@@ -59,7 +58,7 @@ def follow(model, o, kind, F0_min, F0_max, h, max_steps) -> pd.DataFrame:
                 zc = zp.copy()
                 n = _flow.steps_for(model, zp[4])
                 for _it in range(12):
-                    G, J = _locus_residual(model, zc, point_kind, b, c, n)
+                    G, J = _locus_residual(model, zc, kind, b, c, n)
                     if not np.all(np.isfinite(G)):
                         break
                     A = np.vstack((J, t / np.maximum(np.abs(z), 1e-3)))
@@ -81,7 +80,7 @@ def follow(model, o, kind, F0_min, F0_max, h, max_steps) -> pd.DataFrame:
             of = _orbit_from_state(model, float(np.exp(z[5])), z[4], z[:4], n)
             pts.append(dict(F0=of.F0, rf=of.rf, phi1=of.phi1, x1=of.x1,
                             aw2_over_2gl=(of.x1 * of.omega) ** 2 / (2 * model.g * model.l),
-                            kind=point_kind, side=side))
+                            kind=kind, side=side))
             if not F0_min <= of.F0 <= F0_max:
                 reason = f"F0 = {of.F0:.4g} left [{F0_min:g}, {F0_max:g}]"
                 break
@@ -91,7 +90,7 @@ def follow(model, o, kind, F0_min, F0_max, h, max_steps) -> pd.DataFrame:
         reasons["down" if side < 0 else "up"] = reason
         rows += pts[::-1] if side < 0 else pts
     mid = dict(F0=o.F0, rf=o.rf, phi1=o.phi1, x1=o.x1,
-               aw2_over_2gl=(o.x1 * o.omega) ** 2 / (2 * model.g * model.l), kind=point_kind, side=0)
+               aw2_over_2gl=(o.x1 * o.omega) ** 2 / (2 * model.g * model.l), kind=kind, side=0)
     k = sum(1 for r in rows if r["side"] < 0)
     rows.insert(k, mid)
     df = pd.DataFrame(rows, columns=["F0", "rf", "phi1", "x1", "aw2_over_2gl", "kind", "side"])

@@ -84,6 +84,14 @@ def use_style() -> None:
         set_matplotlib_formats("retina")
 
 
+def _check_ax(ax) -> None:
+    """``ax`` must be a matplotlib Axes (named in the error)."""
+    from matplotlib.axes import Axes
+
+    if not isinstance(ax, Axes):
+        raise ValueError(f"ax must be a matplotlib Axes, got {type(ax).__name__}")
+
+
 def _finite_real(value, what):
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, float, np.integer, np.floating)):
         raise ValueError(f"{what} must be a real number, got {value!r}")
@@ -116,10 +124,7 @@ def reference_line(ax, value, label: str, *, axis: str = "x", color: str | None 
     -------
     matplotlib.lines.Line2D
     """
-    from matplotlib.axes import Axes
-
-    if not isinstance(ax, Axes):
-        raise ValueError(f"ax must be a matplotlib Axes, got {type(ax).__name__}")
+    _check_ax(ax)
     v = _finite_real(value, "value")
     if not isinstance(label, str) or not label.strip():
         raise ValueError(f"label must be a non-empty string, got {label!r}")
@@ -174,10 +179,7 @@ def save_csv(frame: pd.DataFrame, name: str, folder: str | Path | None = None) -
 
 def deg_axis(ax, revolutions: float = 2.0, step: int = 90) -> None:
     """Label an x axis in crank degrees with ticks every ``step`` degrees."""
-    from matplotlib.axes import Axes
-
-    if not isinstance(ax, Axes):
-        raise ValueError(f"ax must be a matplotlib Axes, got {type(ax).__name__}")
+    _check_ax(ax)
     if not isinstance(revolutions, (int, float)) or isinstance(revolutions, bool) or not np.isfinite(revolutions) or revolutions <= 0:
         raise ValueError(f"revolutions must be a finite number > 0, got {revolutions!r}")
     if isinstance(step, bool) or not isinstance(step, int) or step <= 0:
@@ -198,11 +200,9 @@ def tidy_log_axis(ax, which: str = "both", numticks: int = 6) -> None:
     numticks : int
         Most major ticks on an axis, 2 to 12.
     """
-    from matplotlib.axes import Axes
     from matplotlib import ticker
 
-    if not isinstance(ax, Axes):
-        raise ValueError(f"ax must be a matplotlib Axes, got {type(ax).__name__}")
+    _check_ax(ax)
     if not isinstance(which, str) or which not in ("x", "y", "both"):
         raise ValueError(f"which must be 'x', 'y' or 'both', got {which!r}")
     if isinstance(numticks, bool) or not isinstance(numticks, (int, np.integer)) or not 2 <= numticks <= 12:

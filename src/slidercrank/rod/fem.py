@@ -39,6 +39,7 @@ Units: lengths in any unit (the thesis: inch), ``w`` comes out in the unit of ``
 """
 from __future__ import annotations
 
+import inspect
 from dataclasses import dataclass
 
 import numpy as np
@@ -380,8 +381,11 @@ def solve(problem, axial="thesis", **options):
     if problem.eta != 0.0:
         raise ValueError(f"problem.eta must be 0 (the finite-element solution is undamped), "
                          f"got {problem.eta!r}")
-    unknown = sorted(set(options) - {"elements", "steps_per_rev", "revolutions",
-                                      "radius_of_gyration", "richardson", "dense"})
+    unknown = sorted(set(options) - _FEM_OPTIONS)
     if unknown:
         raise ValueError(f"options must be options of solve_fem, got {unknown}")
     return solve_fem(problem.S, problem.Z, problem.r, problem.L, axial, **options)
+
+
+#: The solver options of :func:`solve_fem` (its parameters after the case and the axial force).
+_FEM_OPTIONS = frozenset(list(inspect.signature(solve_fem).parameters)[5:])

@@ -60,7 +60,7 @@ class Claim:
     def __post_init__(self):
         for name in ("seed", "claim", "source", "section", "topic", "pattern", "reason"):
             text(name, getattr(self, name))
-            if not str(getattr(self, name)).strip():
+            if not getattr(self, name).strip():
                 raise ValueError(f"Claim {self.claim!r}: {name} must not be empty")
         choice("topic", self.topic, tuple(checks.TOPICS))
         try:

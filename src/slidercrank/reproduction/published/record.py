@@ -44,7 +44,7 @@ class Published:
         for name in ("key", "unit", "seed", "source", "description", "readout"):
             text(name, getattr(self, name))
         choice("seed", self.seed, ("Neubauer 1963", "Ansari & Khan 1986"))
-        if not isinstance(self.key, str) or not self.key.strip():
+        if not self.key.strip():
             raise ValueError(f"published entry key must be a non-empty string, got {self.key!r}")
         if isinstance(self.value, bool) or not isinstance(self.value, (int, float)) or not math.isfinite(self.value):
             raise ValueError(f"published entry {self.key!r}: value must be a finite number, got {self.value!r}")
