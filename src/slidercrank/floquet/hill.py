@@ -146,8 +146,9 @@ def scipy_characteristic_values(q, order):
     a = mathieu_a(r[None, :], qa[:, None])
     b = np.full_like(a, np.nan)
     b[:, 1:] = mathieu_b(r[None, 1:], qa[:, None])
-    if not (np.all(np.isfinite(a)) and np.all(np.isfinite(b[:, 1:]))):
-        bad = qa[~(np.all(np.isfinite(a), axis=1) & np.all(np.isfinite(b[:, 1:]), axis=1))]
+    ok = np.all(np.isfinite(a), axis=1) & np.all(np.isfinite(b[:, 1:]), axis=1)
+    if not np.all(ok):
+        bad = qa[~ok]
         raise ValueError(f"q: scipy's mathieu_a/mathieu_b are not finite at q = {bad[:3].tolist()} "
                          f"(order {R}); use characteristic_values")
     return CharacteristicValues(q=qa, a=a, b=b, truncation=0, truncation_change=float("nan"))
