@@ -70,15 +70,19 @@ def tiny_builds(tmp_path_factory):
 
     jobs = [(i, cell, "book") for i, (cell, _) in enumerate(CELLS)] + [(1, CELLS[1][0], "chapter")]
 
-    def build(job):
-        i, cell, how = job
-        book = tiny_book(tmp_path_factory.mktemp(f"tiny{i}{how}"), cell)
+    # the books are written here, in one thread: tmp_path_factory is not thread-safe (two first
+    # calls of mktemp from two threads can each create a base folder and fail the other's check)
+    books = {(i, how): tiny_book(tmp_path_factory.mktemp(f"tiny{i}{how}"), cell)
+             for i, cell, how in jobs}
+
+    def build(key):
+        book, how = books[key], key[1]
         cmd = BUILD_BOOK + [str(book), *FLAGS[1:]] if how == "book" else [JB, "build", str(book), *FLAGS]
         proc = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
-        return (i, how), (proc.returncode, proc.stdout[-3000:] + proc.stderr[-3000:])
+        return key, (proc.returncode, proc.stdout[-3000:] + proc.stderr[-3000:])
 
     with ThreadPoolExecutor(max_workers=2) as pool:
-        return dict(pool.map(build, jobs))
+        return dict(pool.map(build, books))
 
 
 @pytest.mark.parametrize("i", range(len(CELLS)), ids=[c for c, _ in CELLS])
