@@ -103,24 +103,61 @@ def notebooks() -> list[Path]:
     return [ROOT / (f + ".md") for f in pages]
 
 
-def execute(path: str, timeout: int) -> tuple[str, float, float, str | None, str | None]:
+def execute(path: str, timeout: int, zygote: str | None = None
+            ) -> tuple[str, float, float, str | None, str | None]:
     """Execute one page as myst-nb does (kernel in its folder); return (path, wall seconds, CPU
-    seconds of the kernel, notebook, error)."""
+    seconds of the kernel, notebook, error).  With ``zygote`` (a socket path) the kernel is
+    forked by the zygote of ``tools/kernel_zygote.py`` instead of started from scratch."""
     import nbformat
     from jupyter_cache.executors.utils import single_nb_execution
 
     p = Path(path)
     nb = read_notebook(p)
+    kw, forked = {}, []
+    if zygote is not None:
+        import kernel_zygote
+
+        kernel_zygote.wait_for(zygote)
+        kw["kernel_manager_class"] = kernel_zygote.kernel_manager_class(zygote, forked)
     before = os.times()
     result = single_nb_execution(nb, cwd=str(p.parent), timeout=timeout, allow_errors=False,
-                                 meta_override=True)
+                                 meta_override=True, **kw)
     after = os.times()
     # the kernel is a child of this worker, waited for at shutdown: its CPU time, independent of
-    # what else the machine runs (the wall time is not)
+    # what else the machine runs (the wall time is not); a forked kernel is the zygote's child,
+    # which reports its CPU time when it reaps it
     cpu = (after.children_user - before.children_user) + (after.children_system - before.children_system)
+    for proc in forked:
+        proc.wait(timeout=30)
+        cpu += proc.cpu_s
     if result.err is not None:
         return path, result.time, cpu, None, result.exc_string or repr(result.err)
     return path, result.time, cpu, nbformat.writes(nb), None
+
+
+def _collect(futures, cache, times, cpus, failed, t0) -> None:
+    """Store each executed page in the cache as it finishes (its time, its CPU)."""
+    import nbformat
+    from jupyter_cache.base import CacheBundleIn
+
+    for fut in as_completed(futures):
+        try:
+            path, secs, cpu, text, err = fut.result()
+        except Exception:                      # the executor itself broke
+            failed.append(("?", traceback.format_exc()))
+            continue
+        rel = Path(path).relative_to(ROOT).as_posix()
+        if err is not None:
+            failed.append((rel, err))
+            print(f"  FAILED {rel} after {secs:.1f} s", flush=True)
+            continue
+        times[rel] = secs
+        cpus[rel] = cpu
+        nb = nbformat.reads(text, as_version=4)
+        cache.cache_notebook_bundle(CacheBundleIn(nb, path, data={"execution_seconds": secs}),
+                                    check_validity=False, overwrite=True)
+        print(f"  {secs:6.1f} s  {rel}  (kernel CPU {cpu:.1f} s; at {time.perf_counter() - t0:.0f} s)",
+              flush=True)
 
 
 def write_config() -> None:
@@ -187,40 +224,42 @@ def main(argv: list[str]) -> int:
     cache = get_cache(str(CACHE))
     pages = notebooks()
     t0 = time.perf_counter()
+    # kernels forked from one process that imported the libraries once (tools/kernel_zygote.py);
+    # the first (longest) page starts an ordinary kernel at once while the zygote imports
+    import kernel_zygote
+
+    zygote = None
+    if kernel_zygote.enabled() and len(pages) > 1:
+        zygote = kernel_zygote.Zygote()
+        zygote.start()
     times: dict[str, float] = {}
     cpus: dict[str, float] = {}
     failed = []
-    print(f"build_book: executing {len(pages)} notebooks, {jobs} at a time", flush=True)
-    with ProcessPoolExecutor(max_workers=jobs) as pool:
-        futures = [pool.submit(execute, str(p), timeout) for p in pages]
-        for fut in as_completed(futures):
-            try:
-                path, secs, cpu, text, err = fut.result()
-            except Exception:                      # the executor itself broke
-                failed.append(("?", traceback.format_exc()))
-                continue
-            rel = Path(path).relative_to(ROOT).as_posix()
-            if err is not None:
-                failed.append((rel, err))
-                print(f"  FAILED {rel} after {secs:.1f} s", flush=True)
-                continue
-            times[rel] = secs
-            cpus[rel] = cpu
-            nb = nbformat.reads(text, as_version=4)
-            cache.cache_notebook_bundle(CacheBundleIn(nb, path, data={"execution_seconds": secs}),
-                                        check_validity=False, overwrite=True)
-            print(f"  {secs:6.1f} s  {rel}  (kernel CPU {cpu:.1f} s; at {time.perf_counter() - t0:.0f} s)",
-                  flush=True)
+    print(f"build_book: executing {len(pages)} notebooks, {jobs} at a time"
+          + (", kernels forked from a preloaded process" if zygote else ""), flush=True)
+    try:
+        with ProcessPoolExecutor(max_workers=jobs) as pool:
+            futures = [pool.submit(execute, str(p), timeout, zygote.sock if zygote and i else None)
+                       for i, p in enumerate(pages)]
+            _collect(futures, cache, times, cpus, failed, t0)
+        preload = zygote.wait_ready() if zygote else {}
+    finally:
+        if zygote:
+            zygote.stop()
     wall = time.perf_counter() - t0
     for rel, err in failed:
         print(f"\n--- {rel} raised ---\n{err}")
     if failed:
         print(f"build_book: {len(failed)} notebook(s) failed; the book is not built")
         return 1
+    zcpu = preload.get("cpu_s", 0.0)
     print(f"build_book: notebooks {sum(times.values()):.1f} s of kernel time"
-          f" ({sum(cpus.values()):.1f} s CPU) in {wall:.1f} s wall", flush=True)
+          f" ({sum(cpus.values()):.1f} s CPU"
+          + (f", plus {zcpu:.1f} s for the zygote's imports" if zygote else "")
+          + f") in {wall:.1f} s wall", flush=True)
     (BUILD / "notebook_times.json").write_text(json.dumps({"wall_s": wall, "jobs": jobs,
-                                                           "pages": times, "cpu_s": cpus}, indent=1))
+                                                           "pages": times, "cpu_s": cpus,
+                                                           "zygote_cpu_s": zcpu}, indent=1))
 
     write_config()
     # jupyter-book's command line has no -j: run it with its build_sphinx given jobs=N, so Sphinx
