@@ -208,3 +208,52 @@ def test_rk4_region_contains_the_safe_half_disk():
     assert np.all(np.abs(rk4.amplification(z)) <= 1 + 1e-12)
     z2 = 2.62 * np.exp(1j * a)
     assert np.any(np.abs(rk4.amplification(z2)) > 1)
+
+
+def _magnus2_cases():
+    rng = np.random.default_rng(7)
+    S = np.linspace(0.02, 0.6, 41)
+    SS, ZZ = np.meshgrid(np.linspace(0.02, 0.4, 23), np.linspace(0.0, 2.0, 11))
+    kS = PI**4 * SS
+    und = lambda t: (0.0, 1.0, -(kS + PI**2 * ZZ * np.cos(t)), 0.0)                # noqa: E731
+    damp = lambda t: (0.0, 1.0, -(kS + PI**2 * ZZ * np.cos(t)),                     # noqa: E731
+                      -0.1 * np.sqrt(np.abs(kS + PI**2 * ZZ * np.cos(t))))
+    M = rng.normal(size=(7, 2, 2))
+    t0 = rng.uniform(0.0, 1.0, SS.shape)
+    return [
+        (lambda t: (0.0, 1.0, -(PI**4 * S - 40.0 * np.cos(t)), 0.0), 0.0, PI, 256, False, S.shape),
+        (lambda t: (0.0, 1.0, -(0.3 + 2.0 * np.cos(t)), 0.0), 0.0, 2 * PI, 100, False, ()),
+        (und, 0.0, PI, 64, False, SS.shape),
+        (damp, 0.0, 2 * PI, 64, False, SS.shape),
+        (damp, t0, t0 + 1.5, 40, True, SS.shape),                       # per-point ends, graded
+        (damp, 0.3, 2.0, 40, True, SS.shape),
+        (lambda t: M * np.cos(t) + 0.3, 0.0, 2 * PI, 33, False, (7,)),    # full arrays, tau != 0
+        (lambda t: np.broadcast_to(M * np.sin(t), (3, 7, 2, 2)), 0.0, 1.0, 17, True, (3, 7)),
+        (lambda t: (0.0, 1.0, -(np.linspace(-30.0, 30.0, 5000) + 5 * np.cos(t)), 0.0),
+         0.0, PI, 16, False, (5000,)),                                    # large batch: stepwise
+    ]
+
+
+@pytest.mark.parametrize("block", [core._BLOCK_POINTS, 64])
+def test_step_vectorised_magnus2_is_bitwise_the_stepwise_product(block, monkeypatch):
+    """The 2 x 2 Magnus product formed a block of steps at a time (and the large-batch path with
+    its trimmed exponential) gives the same bits as the one-step-at-a-time reference with
+    ``expm2``: the same floating-point operations in the same order."""
+    monkeypatch.setattr(core, "_BLOCK_POINTS", block)
+    for A, t0, t1, steps, graded, shape in _magnus2_cases():
+        t0, t1 = np.asarray(t0, float), np.asarray(t1, float)
+        ref = core._magnus2_stepwise(A, t0, t1, steps, graded, shape)
+        new = core._magnus2(A, t0, t1, steps, graded, shape)
+        assert new.shape == ref.shape
+        assert np.array_equal(new, ref), (shape, steps, graded, float(np.max(np.abs(new - ref))))
+
+
+def test_trimmed_expm2_is_bitwise_expm2():
+    rng = np.random.default_rng(3)
+    for sign in (1.0, -1.0, 0.0):                 # all d2 > 0, all < 0, mixed
+        o00 = rng.normal(size=500) * 0.3
+        o01 = rng.uniform(0.1, 1.0, 500)
+        o10 = sign * rng.uniform(0.1, 4.0, 500) if sign else rng.normal(size=500) * 3
+        for o11 in (-o00, rng.normal(size=500)):  # traceless (tau = 0) and not
+            for a, b in zip(core._expm2(o00, o01, o10, o11), core.expm2(o00, o01, o10, o11)):
+                assert np.array_equal(a, b)

@@ -181,8 +181,112 @@ def _points(t0, t1, j, steps, graded):
     return ta, tb, h
 
 
+#: Batch points x steps per block of the step-vectorised 2 x 2 Magnus product (memory bound).
+_BLOCK_POINTS = 1 << 12
+
+
+def _points_block(t0, t1, js, steps, graded):
+    """:func:`_points` for the steps ``js`` at once: lists of the Gauss points and step lengths
+    (Python floats for scalar interval ends), the same numbers as step by step."""
+    if np.ndim(t0) or np.ndim(t1):
+        pts = [_points(t0, t1, j, steps, graded) for j in js]
+        return [p[0] for p in pts], [p[1] for p in pts], [p[2] for p in pts]
+    j = np.arange(js.start, js.stop)
+    if graded:
+        ts = t0 + (t1 - t0) * _grade(j / steps)
+        h = (t1 - t0) * (_grade((j + 1) / steps) - _grade(j / steps))
+        ta, tb = ts + h * (0.5 - GAUSS), ts + h * (0.5 + GAUSS)
+    else:
+        h = (t1 - t0) / steps
+        ta, tb = t0 + h * (j + 0.5 - GAUSS), t0 + h * (j + 0.5 + GAUSS)
+        h = np.full(j.shape, h)
+    return ta.tolist(), tb.tolist(), h.tolist()
+
+
 def _magnus2(A, t0, t1, steps, graded, batch):
-    """2 x 2 Magnus-4 with exact exponentials, component-wise (fast for large batches)."""
+    """2 x 2 Magnus-4 with exact exponentials, component-wise.
+
+    The coefficients at the Gauss points, the Magnus exponents and their exponentials are formed
+    for a block of steps at once (one array operation per block instead of one per step, which is
+    what a small batch costs); the product of the step exponentials is then taken step by step in
+    the order of :func:`_magnus2_stepwise`, with the same floating-point operations, so the result
+    is the same to the last bit.
+    """
+    size = int(np.prod(batch, dtype=np.int64)) if batch else 1
+    block = min(steps, _BLOCK_POINTS // max(size, 1))
+    if block <= 1:                    # a large batch: the per-step arrays are already large
+        return _magnus2_stepwise(A, t0, t1, steps, graded, batch, _expm2)
+    M = None
+    for j0 in range(0, steps, block):
+        js = range(j0, min(steps, j0 + block))
+        ta, tb, h = _points_block(t0, t1, js, steps, graded)
+        h = _stack_steps(h, batch)
+        s = np.sqrt(3.0) / 12.0 * h * h
+        hh = 0.5 * h
+        a, b, c, d = (_stack_steps(v, batch) for v in zip(*(_entries(A(t)) for t in ta)))
+        e, f, g, k = (_stack_steps(v, batch) for v in zip(*(_entries(A(t)) for t in tb)))
+        # Omega = h/2 (A1 + A2) + sqrt(3)/12 h^2 [A2, A1]  (constant 0/1 entries skip work)
+        o00 = _add(_mul(hh, _add(a, e)), _mul(s, _sub(_add(_mul(e, a), _mul(f, c)), _add(_mul(a, e), _mul(b, g)))))
+        o01 = _add(_mul(hh, _add(b, f)), _mul(s, _sub(_add(_mul(e, b), _mul(f, d)), _add(_mul(a, f), _mul(b, k)))))
+        o10 = _add(_mul(hh, _add(c, g)), _mul(s, _sub(_add(_mul(g, a), _mul(k, c)), _add(_mul(c, e), _mul(d, g)))))
+        o11 = _add(_mul(hh, _add(d, k)), _mul(s, _sub(_add(_mul(g, b), _mul(k, d)), _add(_mul(c, f), _mul(d, k)))))
+        full = (len(js),) + tuple(batch)
+        o00, o01, o10, o11 = (np.broadcast_to(o, full) for o in (o00, o01, o10, o11))
+        E = np.stack(_expm2(o00, o01, o10, o11), axis=1).reshape((len(js), 2, 2) + tuple(batch))
+        for i in range(len(js)):
+            Ej = E[i]
+            if M is None:        # the first step: the product with the identity, as stepwise
+                one, zero = np.ones(batch), np.zeros(batch)
+                M = np.stack([np.stack([one, zero]), np.stack([zero, one])])
+            # (E M)_ik = E_i0 M_0k + E_i1 M_1k: the four sums of the stepwise product at once
+            M = Ej[:, 0:1] * M[0:1] + Ej[:, 1:2] * M[1:2]
+    return _stack2(M[0, 0], M[0, 1], M[1, 0], M[1, 1])
+
+
+def _stack_steps(values, batch):
+    """Per-step values (floats, or arrays that broadcast to ``batch``) along a new leading axis,
+    shaped ``(steps,) + (1, ...) + shape`` to broadcast against ``(steps,) + batch``; a constant
+    Python float stays a float, so that the constant entries keep skipping work."""
+    v0 = values[0]
+    if isinstance(v0, float) and all(isinstance(v, float) and v == v0 for v in values):
+        return v0
+    shapes = {np.shape(v) for v in values}
+    if len(shapes) == 1:
+        (shape,) = shapes
+        out = np.array(values, dtype=float)
+    else:
+        shape = np.broadcast_shapes(*shapes)
+        out = np.stack([np.broadcast_to(np.asarray(v, dtype=float), shape) for v in values])
+    return out.reshape(out.shape[:1] + (1,) * (len(batch) - len(shape)) + shape)
+
+
+def _expm2(o00, o01, o10, o11):
+    """:func:`expm2` with the same floating-point operations and results: the hyperbolic (or the
+    trigonometric) functions are skipped when no entry uses them, and ``exp(tau)`` when every
+    ``tau`` is exactly 0 (a traceless exponent, as for an undamped oscillator: ``exp(0) = 1`` and
+    every product with it is exact)."""
+    tau = 0.5 * (o00 + o11)
+    m00 = o00 - tau
+    d2 = m00 * m00 + o01 * o10
+    x = np.sqrt(np.abs(d2))
+    pos = d2 > 0
+    if pos.all():
+        ch, sn = np.cosh(x), np.sinh(x)
+    elif not pos.any():
+        ch, sn = np.cos(x), np.sin(x)
+    else:
+        ch, sn = np.where(pos, np.cosh(x), np.cos(x)), np.where(pos, np.sinh(x), np.sin(x))
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        sh = np.where(x < 1e-8, 1.0 + d2 / 6.0, sn / x)
+    if not tau.any():
+        return ch + sh * m00, sh * o01, sh * o10, ch - sh * m00
+    e = np.exp(tau)
+    return e * (ch + sh * m00), e * sh * o01, e * sh * o10, e * (ch - sh * m00)
+
+
+def _magnus2_stepwise(A, t0, t1, steps, graded, batch, exp2=expm2):
+    """:func:`_magnus2` one step at a time (the path of large batches; with ``exp2 = expm2``
+    the reference form the tests compare with)."""
     m00 = np.ones(batch)
     m01 = np.zeros(batch)
     m10 = np.zeros(batch)
@@ -200,7 +304,7 @@ def _magnus2(A, t0, t1, steps, graded, batch):
         o11 = _add(_mul(hh, _add(d, k)), _mul(s, _sub(_add(_mul(g, b), _mul(k, d)), _add(_mul(c, f), _mul(d, k)))))
         if not isinstance(o00, np.ndarray) or o00.shape != batch:
             o00, o01, o10, o11 = (np.broadcast_to(o, batch) for o in np.broadcast_arrays(o00, o01, o10, o11))
-        e00, e01, e10, e11 = expm2(o00, o01, o10, o11)
+        e00, e01, e10, e11 = exp2(o00, o01, o10, o11)
         m00, m01, m10, m11 = (e00 * m00 + e01 * m10, e00 * m01 + e01 * m11,
                               e10 * m00 + e11 * m10, e10 * m01 + e11 * m11)
     return _stack2(m00, m01, m10, m11)
