@@ -277,3 +277,46 @@ def test_scheme_equivalent_mode_bad_input(kwargs, match):
     args.update(kwargs)
     with pytest.raises(ValueError, match=match):
         beam.scheme_equivalent_mode(**args)
+
+
+# -- the converged solver's blocked form against the step-by-step one --------------------------------
+def _converged_stepwise(S, Z, r, L, equation, intervals, steps, k, modes):
+    """The Gauss-collocation recursion as first written: every step's matrices formed in the
+    loop (the reference the blocked :func:`beam._converged` must equal bit for bit)."""
+    from slidercrank.rod import axial
+    from slidercrank.rod.galerkin import _core
+
+    nq, m = 2 * modes + 16, modes
+    ts = (k * np.arange(steps))[:, None] + beam._GL_C[None, :] * k
+    Kt, _, MF = _core(S, Z, r, L, 0.0, axial.resolve(equation, "equation"), np.arange(1, m + 1),
+                      ts, nq=nq)
+    I = np.eye(m)
+    q = np.zeros((steps + 1, m))
+    v = np.zeros(m)
+    a11, a12, a21, a22 = beam._GL_A.ravel()
+    for s in range(steps):
+        K1, K2 = Kt[s, 0], Kt[s, 1]
+        A2 = k * k * (beam._GL_A @ beam._GL_A)
+        big = np.block([[I + A2[0, 0] * K1, A2[0, 1] * K2], [A2[1, 0] * K1, I + A2[1, 1] * K2]])
+        rhs = np.concatenate([
+            q[s] + k * (a11 + a12) * v + A2[0, 0] * MF[s, 0] + A2[0, 1] * MF[s, 1],
+            q[s] + k * (a21 + a22) * v + A2[1, 0] * MF[s, 0] + A2[1, 1] * MF[s, 1]])
+        Q = np.linalg.solve(big, rhs)
+        acc1, acc2 = MF[s, 0] - K1 @ Q[:m], MF[s, 1] - K2 @ Q[m:]
+        V1 = v + k * (a11 * acc1 + a12 * acc2)
+        V2 = v + k * (a21 * acc1 + a22 * acc2)
+        q[s + 1] = q[s] + 0.5 * k * (V1 + V2)
+        v = v + 0.5 * k * (acc1 + acc2)
+    xg = np.linspace(0.0, L, intervals + 1)
+    return q @ np.sin(np.outer(np.pi * np.arange(1, m + 1) / L, xg)), q
+
+
+@pytest.mark.parametrize("equation, modes, dtheta_deg", [("20", 2, 0.25), ("22", 16, 0.5),
+                                                        ("exact_tension", 16, 1.0), ("20", 33, 2.0),
+                                                        ("20", 1, 5.0)])
+def test_blocked_gauss_collocation_is_bitwise_the_stepwise_recursion(equation, modes, dtheta_deg):
+    k = np.radians(dtheta_deg)
+    steps = int(round(720 / dtheta_deg))
+    w_ref, q_ref = _converged_stepwise(S, Z, R, L, equation, 50, steps, k, modes)
+    w, q = beam._converged(S, Z, R, L, equation, 50, steps, k, modes)
+    assert np.array_equal(q, q_ref) and np.array_equal(w, w_ref)

@@ -266,30 +266,41 @@ def _converged(S, Z, r, L, equation, intervals, steps, k, modes):
     th0 = k * np.arange(steps)
     # stage angles of every step, (steps, 2); mass-normalised K(theta) and F(theta) by quadrature
     ts = th0[:, None] + _GL_C[None, :] * k
-    Kt, _, MF = _core(S, Z, r, L, 0.0, _axial.resolve(equation, "equation"), np.arange(1, m + 1),
-                      ts, nq=nq)
+    model = _axial.resolve(equation, "equation")
     # y = (q, v), y' = J(t) y + b(t), J = [[0, I], [-Minv K(t), 0]]
     I = np.eye(m)
     q = np.zeros((steps + 1, m))
     v = np.zeros(m)
     a11, a12, a21, a22 = _GL_A.ravel()
-    for s in range(steps):
-        K1, K2 = Kt[s, 0], Kt[s, 1]
-        # stage unknowns Q_i, V_i:  Q_i = q + k sum_j a_ij V_j,  V_i = v + k sum_j a_ij (F_j - K_j Q_j)
-        # eliminate V: V_i = (Q_i - q)-linear -> solve for Q = (Q1, Q2) only (2m unknowns)
-        # Q_i - q - k sum_j a_ij v = k^2 sum_j sum_l a_ij a_jl (F_l - K_l Q_l)
-        A2 = k * k * (_GL_A @ _GL_A)
-        big = np.block([[I + A2[0, 0] * K1, A2[0, 1] * K2], [A2[1, 0] * K1, I + A2[1, 1] * K2]])
-        rhs = np.concatenate([
-            q[s] + k * (a11 + a12) * v + A2[0, 0] * MF[s, 0] + A2[0, 1] * MF[s, 1],
-            q[s] + k * (a21 + a22) * v + A2[1, 0] * MF[s, 0] + A2[1, 1] * MF[s, 1]])
-        Q = np.linalg.solve(big, rhs)
-        Q1, Q2 = Q[:m], Q[m:]
-        acc1, acc2 = MF[s, 0] - K1 @ Q1, MF[s, 1] - K2 @ Q2
-        V1 = v + k * (a11 * acc1 + a12 * acc2)
-        V2 = v + k * (a21 * acc1 + a22 * acc2)
-        q[s + 1] = q[s] + 0.5 * k * (V1 + V2)
-        v = v + 0.5 * k * (acc1 + acc2)
+    # stage unknowns Q_i, V_i:  Q_i = q + k sum_j a_ij V_j,  V_i = v + k sum_j a_ij (F_j - K_j Q_j)
+    # eliminate V: V_i = (Q_i - q)-linear -> solve for Q = (Q1, Q2) only (2m unknowns)
+    # Q_i - q - k sum_j a_ij v = k^2 sum_j sum_l a_ij a_jl (F_l - K_l Q_l)
+    A2 = k * k * (_GL_A @ _GL_A)
+    c1, c2 = k * (a11 + a12), k * (a21 + a22)
+    # the step matrices and the forcing terms depend on the step alone: formed for a block of
+    # steps at once (the same numbers as step by step); the recursion itself stays sequential
+    # (and K, F pointwise in theta: a block at a time keeps the arrays small)
+    block = max(16, 65536 // (m * m))
+    for s0 in range(0, steps, block):
+        s1 = min(steps, s0 + block)
+        Kt, _, MF = _core(S, Z, r, L, 0.0, model, np.arange(1, m + 1), ts[s0:s1], nq=nq)
+        K1b, K2b = Kt[:, 0], Kt[:, 1]
+        big = np.empty((s1 - s0, 2 * m, 2 * m))
+        big[:, :m, :m] = I + A2[0, 0] * K1b
+        big[:, :m, m:] = A2[0, 1] * K2b
+        big[:, m:, :m] = A2[1, 0] * K1b
+        big[:, m:, m:] = I + A2[1, 1] * K2b
+        F1, F2 = MF[:, 0], MF[:, 1]
+        G00, G01, G10, G11 = A2[0, 0] * F1, A2[0, 1] * F2, A2[1, 0] * F1, A2[1, 1] * F2
+        for i, s in enumerate(range(s0, s1)):
+            qs = q[s]
+            rhs = np.concatenate([qs + c1 * v + G00[i] + G01[i], qs + c2 * v + G10[i] + G11[i]])
+            Q = np.linalg.solve(big[i], rhs)
+            acc1, acc2 = F1[i] - K1b[i] @ Q[:m], F2[i] - K2b[i] @ Q[m:]
+            V1 = v + k * (a11 * acc1 + a12 * acc2)
+            V2 = v + k * (a21 * acc1 + a22 * acc2)
+            q[s + 1] = qs + 0.5 * k * (V1 + V2)
+            v = v + 0.5 * k * (acc1 + acc2)
     xg = np.linspace(0.0, L, intervals + 1)
     return q @ np.sin(np.outer(PI * np.arange(1, m + 1) / L, xg)), q
 
