@@ -138,3 +138,23 @@ def test_no_zero_width_range_at_the_window_end():
     assert widths.min() > 1e-6 * 4000.0
     assert sr.frame.omega_hi.iloc[-1] == pytest.approx(4000.0, rel=1e-12)
     assert not sr.frame.allowed.iloc[-1]        # the window ends inside the k = 2 zone
+
+
+@pytest.mark.parametrize("axial_force", ["thesis", "eq20", "pin", "exact"])
+def test_static_speed_parameter_unchecked_minimum_is_the_checked_one(axial_force):
+    """The Brent refinement evaluates A_11 without re-validating the case each time: the same
+    numbers as through ``zones.coefficients``."""
+    from scipy.optimize import minimize_scalar
+
+    from slidercrank.rod import zones
+
+    for Z in (0.2, 1.0, 1.55):
+        th = np.linspace(0.0, 2 * np.pi, 721)
+        vals = zones.coefficients(th, Z, 2.0, 12.0, axial_force)[:, 0, 0]
+        i = int(np.argmin(vals))
+        res = minimize_scalar(lambda t: float(zones.coefficients(np.array([t]), Z, 2.0, 12.0,
+                                                                 axial_force)[0, 0, 0]),
+                              bounds=(th[max(i - 1, 0)], th[min(i + 1, th.size - 1)]),
+                              method="bounded", options={"xatol": 1e-12})
+        ref = max(0.0, -min(float(res.fun), float(vals[i])) / np.pi**4)
+        assert design.static_speed_parameter(Z, axial_force) == ref

@@ -257,3 +257,33 @@ def test_trimmed_expm2_is_bitwise_expm2():
         for o11 in (-o00, rng.normal(size=500)):  # traceless (tau = 0) and not
             for a, b in zip(core._expm2(o00, o01, o10, o11), core.expm2(o00, o01, o10, o11)):
                 assert np.array_equal(a, b)
+
+
+def test_hill_eigs_direct_stebz_is_bitwise_scipy_eigh_tridiagonal():
+    """``_hill_eigs`` calls LAPACK stebz as ``scipy.linalg.eigh_tridiagonal(select="i")`` does:
+    the same eigenvalues to the last bit as through scipy's wrapper."""
+    from scipy.linalg import eigh_tridiagonal
+
+    from slidercrank.floquet import hill
+
+    q = np.array([0.0, 0.7, 19.7, 59.2, 240.0])
+    for R, size in ((1, 3), (6, 24), (20, 40)):
+        a, b = hill._hill_eigs(q, R, size)
+        k = np.arange(size)
+        for i, qi in enumerate(q):
+            for diag, first, sqrt2, col, bcol in (((2.0 * k) ** 2, None, True, a[i, 0::2], None),
+                                                  ((2.0 * k + 1) ** 2, +1, False, a[i, 1::2], None),
+                                                  ((2.0 * k + 2) ** 2, None, False, None, b[i, 2::2]),
+                                                  ((2.0 * k + 1) ** 2, -1, False, None, b[i, 1::2])):
+                want = (col if col is not None else bcol)
+                if want.size == 0:
+                    continue
+                d = diag.copy()
+                if first is not None:
+                    d[0] += first * qi
+                e = np.full(size - 1, qi)
+                if sqrt2:
+                    e[0] *= np.sqrt(2.0)
+                ref = eigh_tridiagonal(d, e, eigvals_only=True, select="i",
+                                       select_range=(0, want.size - 1))
+                assert np.array_equal(want, ref)

@@ -229,3 +229,56 @@ def test_damped_coupled_radius_against_steady_state_monodromy():
     other = steady_state.periodic_response(S, 1.0, 2.0, 12.0, axial_force="exact", modes=2,
                                            eta=0.02).spectral_radius
     assert np.allclose(mine, other, atol=1e-7)
+
+
+@pytest.mark.parametrize("axial_force", ["thesis", "eq20", "pin", "exact"])
+@pytest.mark.parametrize("modes", [1, 2])
+def test_prefilled_coefficients_are_bitwise_the_node_by_node_ones(axial_force, modes):
+    """``_System.prefill`` computes A(theta) at all Magnus nodes in one array call: the same
+    numbers as one node at a time, so the monodromy is unchanged to the last bit."""
+    from slidercrank.rod import zone_core
+
+    sysm = zone_core._System(1.3, 2.0, 12.0, axial_force, modes, steps=64)
+    sysm._cache = {}                                   # a private cache for this test
+    sysm.prefill(np.pi, 64)
+    sysm.prefill(2 * np.pi, 128)
+    assert len(sysm._cache) >= 2 * 128             # the Gauss nodes of both meshes
+    for t, v in sysm._cache.items():
+        assert np.array_equal(v, zone_core._A(np.array([t]), 1.3, 2.0, 12.0, axial_force, modes)[0])
+    S = np.array([0.08, 0.11, 0.2])
+    lazy = zone_core._System(1.3, 2.0, 12.0, axial_force, modes, steps=64)
+    lazy._cache = {}
+    lazy.prefill = lambda t1, steps: None             # the old path: A node by node
+    for eta in (0.0, 0.02):
+        assert np.array_equal(sysm.monodromy(S, eta), lazy.monodromy(S, eta))
+
+
+def _pairs_one_mode_pandas(edges):
+    """The zone pairing as first written, row by row with pandas (reference)."""
+    P = edges[edges.multiplier == 1].reset_index(drop=True)
+    A = edges[edges.multiplier == -1].reset_index(drop=True)
+    zones = [(0, 1, -np.inf, P.loc[0, "S"], np.nan, P.loc[0, "S_mono"], None, P.loc[0, "family"])]
+    k = 1
+    while True:
+        F, m = (A, -1) if k % 2 else (P, 1)
+        if k >= len(F):
+            break
+        lo, hi = F.loc[k - 1], F.loc[k]
+        zones.append((k, m, lo.S, hi.S, lo.S_mono, hi.S_mono, lo.family, hi.family))
+        k += 1
+    return zones
+
+
+@pytest.mark.parametrize("axial_force, Z", [("thesis", 1.0), ("exact", 1.5), ("eq20", 0.4)])
+def test_zone_pairing_on_arrays_equals_the_pandas_rows(axial_force, Z):
+    from slidercrank.rod import zone_core
+
+    e = zn.hill_edges(Z, 1.2, axial_force=axial_force)
+    e = e.assign(S_mono=e.S + 1e-13)
+    sysm = zone_core._sys(Z, 2.0, 12.0, axial_force, 1)
+    new, ref = zn._pairs_one_mode(e, sysm), _pairs_one_mode_pandas(e)
+    assert len(new) == len(ref) > 5
+    for a, b in zip(new, ref):
+        assert len(a) == len(b)
+        for x, y in zip(a, b):
+            assert (x == y) or (x is None and y is None) or (np.isnan(x) and np.isnan(y))

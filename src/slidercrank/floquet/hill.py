@@ -54,9 +54,21 @@ class CharacteristicValues:
 def _hill_eigs(q, R, size):
     """a_0..a_R, b_1..b_R from the four tridiagonal Hill matrices of size `size`.
 
-    Symmetric tridiagonal eigenproblems (LAPACK stemr through scipy), only the lowest
+    Symmetric tridiagonal eigenproblems (LAPACK stebz, as scipy's ``eigh_tridiagonal`` with
+    ``select="i"`` calls it, without its per-call argument checks), only the lowest
     eigenvalues that are returned are computed."""
-    from scipy.linalg import eigh_tridiagonal
+    from scipy.linalg import get_lapack_funcs
+
+    stebz, = get_lapack_funcs(("stebz",), (np.zeros(2), np.zeros(1)))
+
+    def eigh_tridiagonal(d, e, eigvals_only, select, select_range):
+        if d.size == 1:                                 # scipy's quick exit for 1 x 1
+            return np.array([d[0]])
+        il, iu = select_range[0] + 1, select_range[1] + 1
+        m, w, _, _, info = stebz(d, e, 2, 0.0, 1.0, il, iu, 0.0, "E")
+        if info:
+            raise RuntimeError(f"LAPACK stebz failed (info = {info}) on a Hill matrix")
+        return w[:m]
 
     q = np.atleast_1d(np.asarray(q, float))
     k = np.arange(size)

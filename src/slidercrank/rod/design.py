@@ -28,7 +28,7 @@ from scipy.optimize import brentq, minimize_scalar
 from .._validate import in_range, integer_at_least, positive, scalar
 from ..mechanism.kinematics import check_crank
 from . import zones as _zones
-from .zone_core import _model
+from .zone_core import _A, _model, _rod
 
 __all__ = ["speed_ranges", "SpeedRanges", "static_speed", "static_speed_parameter",
            "family_chart", "FamilyChart", "stress_speed_limit"]
@@ -62,7 +62,8 @@ def static_speed_parameter(Z, axial_force="exact", r=2.0, L=12.0):
     th = np.linspace(0.0, 2 * PI, 721)
     vals = _zones.coefficients(th, Z, r, L, axial_force)[:, 0, 0]     # validates Z, r, L
     i = int(np.argmin(vals))
-    a = lambda t: float(_zones.coefficients(np.array([t]), Z, r, L, axial_force)[0, 0, 0])  # noqa: E731
+    Zc, rc, Lc = _rod(Z, r, L, axial_force)          # the checked values coefficients used
+    a = lambda t: float(_A(np.array([float(t)]), Zc, rc, Lc, axial_force, 1)[0, 0, 0])  # noqa: E731
     res = minimize_scalar(a, bounds=(th[max(i - 1, 0)], th[min(i + 1, th.size - 1)]),
                           method="bounded", options={"xatol": 1e-12})
     amin = min(float(res.fun), float(vals[i]))

@@ -109,6 +109,17 @@ class _System:
             self._cache[key] = v
         return v
 
+    def prefill(self, t1, steps):
+        """Compute ``A`` at every Magnus node of ``steps`` uniform steps over ``[0, t1]`` that is
+        not cached yet, in one array call (the same numbers as node by node: ``A`` is
+        pointwise in theta)."""
+        ta, tb, _ = _core._points_block(np.asarray(0.0), np.asarray(float(t1)), range(steps),
+                                        steps, False)
+        missing = [t for t in dict.fromkeys(ta + tb) if t not in self._cache]
+        if missing:
+            vals = _A(np.array(missing), self.Z, self.r, self.L, self.force, self.modes)
+            self._cache.update(zip(missing, vals))
+
     def _block(self, S, C=None):
         """``t -> [[0, I], [-(S D + A(t)), -C]]`` for a batch of S (N > 1 or damped)."""
         N = self.modes
@@ -126,6 +137,7 @@ class _System:
 
     def half(self, S):
         """``Phi(pi)`` of the undamped system, batch ``S.shape + (2N, 2N)``."""
+        self.prefill(PI, self.steps)
         if self.modes == 1:
             kS = self.D[0] * S
             return _core.monodromy(lambda t: (0.0, 1.0, -(kS + self.a(t)[0, 0]), 0.0), 0.0, PI,
@@ -155,6 +167,7 @@ class _System:
             return np.exp(-2 * PI * beta)[..., None, None] * (P @ M @ Pi)
         c = 2 * eta * PI**2 * np.sqrt(S)[..., None] * (np.arange(1, N + 1) ** 4)
         C = c[..., :, None] * np.eye(N)
+        self.prefill(2 * PI, 2 * self.steps)
         return _core.monodromy(self._block(S, C), 0.0, 2 * PI, 2 * self.steps, shape=S.shape)
 
 

@@ -125,17 +125,18 @@ def _refine(sysm, edges):
 
 def _pairs_one_mode(edges, sysm):
     """Zones of a scalar Hill equation from the oscillation-theorem ordering of its edges."""
-    P = edges[edges.multiplier == 1].reset_index(drop=True)
-    A = edges[edges.multiplier == -1].reset_index(drop=True)
-    zones = [(0, 1, -np.inf, P.loc[0, "S"], np.nan, P.loc[0, "S_mono"], None, P.loc[0, "family"])]
+    per = (edges.multiplier == 1).to_numpy()
+    cols = [edges[c].to_numpy() for c in ("S", "S_mono", "family")]
+    P = [c[per] for c in cols]                      # S, S_mono, family of the +1 edges, in order
+    A = [c[~per] for c in cols]
+    zones = [(0, 1, -np.inf, P[0][0], np.nan, P[1][0], None, P[2][0])]
     k = 1
     while True:
         F, m = (A, -1) if k % 2 else (P, 1)
-        i0, i1 = k - 1 if k % 2 else k - 1, k if k % 2 else k
-        if i1 >= len(F):
+        i0, i1 = k - 1, k
+        if i1 >= len(F[0]):
             break
-        lo, hi = F.loc[i0], F.loc[i1]
-        zones.append((k, m, lo.S, hi.S, lo.S_mono, hi.S_mono, lo.family, hi.family))
+        zones.append((k, m, F[0][i0], F[0][i1], F[1][i0], F[1][i1], F[2][i0], F[2][i1]))
         k += 1
     # Hill's ordering P0 < A0 <= A1 < P1 <= P2 < A2 <= A3 < ...: check it (truncation, round-off)
     seq = [z[3] for z in zones]
@@ -456,6 +457,8 @@ def stability_chart(S_values, Z_values, axial_force="exact", r=2.0, L=12.0, eta=
         raise ValueError(f"Z_values must be >= {Z0!r} for axial_force={axial_force!r} (a piston mass "
                          f">= 0 needs Z >= r/L), got {float(Zs.min())!r}")
     s0, s1 = _sys(Z0, r, L, axial_force, 1, steps), _sys(Z0 + 1.0, r, L, axial_force, 1, steps)
+    s0.prefill(PI, steps)
+    s1.prefill(PI, steps)
     SS, ZZ = np.meshgrid(S, Zs)
     beta = eta * PI**2 * np.sqrt(SS)
     kS = PI**4 * SS - beta**2
