@@ -109,7 +109,8 @@ def execute(path: str, timeout: int, zygote: str | None = None
     seconds of the kernel, notebook, error).  With ``zygote`` (a socket path) the kernel is
     forked by the zygote of ``tools/kernel_zygote.py`` instead of started from scratch."""
     import nbformat
-    from jupyter_cache.executors.utils import single_nb_execution
+    from nbclient import execute as executenb
+    from nbclient.exceptions import CellExecutionError, CellTimeoutError
 
     p = Path(path)
     nb = read_notebook(p)
@@ -119,9 +120,19 @@ def execute(path: str, timeout: int, zygote: str | None = None
 
         kernel_zygote.wait_for(zygote)
         kw["kernel_manager_class"] = kernel_zygote.kernel_manager_class(zygote, forked)
+    # jupyter-cache's single_nb_execution (what myst-nb's cache mode calls), without importing
+    # jupyter-cache into every worker: nbclient with the page's folder as working folder
+    if "execution" in nb.metadata:
+        timeout = nb.metadata.execution.get("timeout", timeout)
+    error = None
     before = os.times()
-    result = single_nb_execution(nb, cwd=str(p.parent), timeout=timeout, allow_errors=False,
-                                 meta_override=True, **kw)
+    start = time.perf_counter()
+    try:
+        executenb(nb, cwd=str(p.parent), timeout=timeout, allow_errors=False, record_timing=False,
+                  **kw)
+    except (CellExecutionError, CellTimeoutError):
+        error = traceback.format_exc()
+    secs = time.perf_counter() - start
     after = os.times()
     # the kernel is a child of this worker, waited for at shutdown: its CPU time, independent of
     # what else the machine runs (the wall time is not); a forked kernel is the zygote's child,
@@ -130,9 +141,9 @@ def execute(path: str, timeout: int, zygote: str | None = None
     for proc in forked:
         proc.wait(timeout=30)
         cpu += proc.cpu_s
-    if result.err is not None:
-        return path, result.time, cpu, None, result.exc_string or repr(result.err)
-    return path, result.time, cpu, nbformat.writes(nb), None
+    if error is not None:
+        return path, secs, cpu, None, error
+    return path, secs, cpu, nbformat.writes(nb), None
 
 
 def _collect(futures, cache, times, cpus, failed, t0) -> None:
@@ -208,12 +219,8 @@ def main(argv: list[str]) -> int:
     cfg = yaml.safe_load((ROOT / "_config.yml").read_text())
     timeout = int(cfg.get("execute", {}).get("timeout", 600))
 
-    from jupyter_cache import get_cache
-    from jupyter_cache.base import CacheBundleIn
-    import nbformat
-
     # the kernels inherit this: presentation.glue.in_book_build() (as under presentation._sphinx)
-    from slidercrank.presentation.glue import BOOK_BUILD_ENV
+    from slidercrank.presentation._env import BOOK_BUILD_ENV
     os.environ[BOOK_BUILD_ENV] = "1"
     # ``jobs`` kernels already share the cores: BLAS threads of their own would only oversubscribe
     # them (measured: the stability page 22.4 -> 17.1 s CPU with one thread), and one thread per
@@ -221,7 +228,6 @@ def main(argv: list[str]) -> int:
     for var in BLAS_THREADS:
         os.environ.setdefault(var, "1")
 
-    cache = get_cache(str(CACHE))
     pages = notebooks()
     t0 = time.perf_counter()
     # kernels forked from one process that imported the libraries once (tools/kernel_zygote.py);
@@ -241,6 +247,10 @@ def main(argv: list[str]) -> int:
         with ProcessPoolExecutor(max_workers=jobs) as pool:
             futures = [pool.submit(execute, str(p), timeout, zygote.sock if zygote and i else None)
                        for i, p in enumerate(pages)]
+            # imported while the first kernels run (2 s): the workers do not need it
+            from jupyter_cache import get_cache
+
+            cache = get_cache(str(CACHE))
             _collect(futures, cache, times, cpus, failed, t0)
         preload = zygote.wait_ready() if zygote else {}
     finally:

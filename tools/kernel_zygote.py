@@ -45,7 +45,9 @@ from pathlib import Path
 #: nor matplotlib_inline's backend (importing it registers the figure formatter with the running
 #: IPython shell, which only the kernel has)
 PRELOAD = (
-    "IPython", "zmq", "tornado", "jupyter_client.session", "myst_nb",
+    "IPython", "zmq", "tornado", "jupyter_client.session",
+    # a page's first glue imports nbformat's schema validation, which compiles its grammars (1.3 s)
+    "myst_nb", "myst_nb.ext.glue", "nbformat",
     "numpy", "scipy.integrate", "scipy.optimize", "scipy.linalg", "scipy.special",
     "scipy.interpolate", "scipy.signal", "scipy.sparse", "scipy.sparse.linalg", "scipy.stats",
     "pandas", "matplotlib", "matplotlib.pyplot", "sympy", "numba", "exudyn",

@@ -23,12 +23,13 @@ import re
 import numpy as np
 
 from .._validate import flag
+from . import _env
 from .plotting import FIGURE_DPI
 
 __all__ = ["glue_number", "glue_text", "glue_figure", "in_book_build", "BOOK_BUILD_ENV", "FIGURE_DPI"]
 
 #: Environment variable set (to "1") by the book build; its kernels inherit it.
-BOOK_BUILD_ENV = "SLIDERCRANK_BOOK_BUILD"
+BOOK_BUILD_ENV = _env.BOOK_BUILD_ENV
 
 
 _NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
