@@ -187,9 +187,10 @@ def _S_of_omega(omega):
 
 @lru_cache(maxsize=None)
 def _full_peaks(S):
-    # two revolutions from the linear start: round-off is not amplified, so the cheaper Newton
-    # variant gives the same peaks (to ~1e-8 relative)
-    return main_peak_values(multibody.simulate(S, 1.0, 2.0, 12.0, newton="per_step"))
+    # two revolutions from the linear start: round-off is not amplified, so the cheapest Newton
+    # variant (the Jacobian kept from step to step, Eigen's dense LU) gives the peaks of full
+    # Newton to the Newton tolerance (~1e-7 relative, tests/test_multibody_solvers.py)
+    return main_peak_values(multibody.simulate(S, 1.0, 2.0, 12.0, newton="reuse"))
 
 
 @lru_cache(maxsize=None)
@@ -213,7 +214,11 @@ def _limits(tol_pct):
         if i == 0:
             raise ValueError(f"tol_pct = {tol_pct!r}: already exceeded at the slowest speed of "
                              f"the sweep ({omegas[0]:.0f} rad/s)")
-        f = lambda w: _error_pct(_S_of_omega(w), equation) - tol_pct  # noqa: E731
+        # at the bracket's ends Brent's method evaluates the sweep's own speeds: take their S
+        # from the sweep (S -> omega -> S is not exact to the last bit, and each new S would
+        # cost a full-model run and a beam solution)
+        S_at = dict(zip(omegas, SWEEP_S))
+        f = lambda w: _error_pct(S_at[w] if w in S_at else _S_of_omega(w), equation) - tol_pct  # noqa: E731
         w = brentq(f, omegas[i - 1], omegas[i], xtol=0.5, rtol=1e-6, maxiter=60, full_output=True)
         if not w[1].converged:
             raise RuntimeError(f"speed limit of ({equation}) at {tol_pct} %: brentq did not converge")

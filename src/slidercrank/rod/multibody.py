@@ -55,7 +55,7 @@ from .linear import (H_OMEGA_MAX, LinearResult, _linear_coefficients, _problem, 
                      _substeps, floquet_multipliers, linear_response)
 from .galerkin import _modal_stiffness
 from .model import _omega
-from .multibody_damping import NEWTON, _settings, rayleigh_beta
+from .multibody_damping import DEFAULT_LINEAR_SOLVER, LINEAR_SOLVERS, NEWTON, _settings, rayleigh_beta
 
 __all__ = ["physical_data", "main_peaks", "default_step_deg", "simulate", "MultibodyResult",
            "AXIAL_FORCES", "STARTS"]
@@ -158,6 +158,8 @@ class MultibodyResult:
         Seconds spent in Exudyn's solver (information only).
     newton : str
         The Newton variant the run used (``newton`` of :func:`simulate`).
+    linear_solver : str
+        The linear solver of its Newton steps (``linear_solver`` of :func:`simulate`).
     """
 
     S: float
@@ -183,6 +185,7 @@ class MultibodyResult:
     axial_strain: np.ndarray
     wall_time: float
     newton: str = "full"
+    linear_solver: str = "exudyn_dense"
 
     @property
     def curvature_x(self) -> np.ndarray:
@@ -217,6 +220,13 @@ def _initial_stretch(s, r, L, M3, M4, omega, EA):
     return N / EA, u
 
 
+def _name(name, value, options):
+    """One of ``options``, and a plain string (an array holding the name is refused too)."""
+    if not isinstance(value, str):
+        raise ValueError(f"{name} must be one of {sorted(options)!r}, got {value!r}")
+    return choice(name, value, options)
+
+
 def default_step_deg(S, Z):
     """Default time step of :func:`simulate` in crank degrees.
 
@@ -232,7 +242,7 @@ def default_step_deg(S, Z):
 
 def simulate(S, Z, r, L, elements=8, revolutions=2, dtheta_deg=None, spectral_radius=0.9,
              start="linear", axial_stiffness_factor=1.0, eta=0.0, damp_axial=True,
-             rod: NeubauerRod = THESIS_ROD, newton="full"):
+             rod: NeubauerRod = THESIS_ROD, newton="full", linear_solver=None):
     """Run the full flexible slider-crank in Exudyn (ANCF rod, driven crank, sliding piston).
 
     The crank is a rigid body whose angular velocity is held at ``omega`` by a velocity-level
@@ -284,13 +294,22 @@ def simulate(S, Z, r, L, elements=8, revolutions=2, dtheta_deg=None, spectral_ra
         stiffness; default) -- False leaves the axial vibration undamped.
     rod : NeubauerRod, optional
         E, I, area and M3 of the rod (default: the thesis's, p. 59).
-    newton : {"full", "per_step"}, optional
+    newton : {"full", "per_step", "reuse"}, optional
         ``"full"`` (default): full Newton with Exudyn's dense solver.  ``"per_step"``: the
         Jacobian once per step and sparse LU, to the same tolerances at a lower cost
         (``benchmarks/bench_multibody_newton.py``);
         it agrees with ``"full"`` to ~1e-8 relative, so use it where round-off is not
         amplified (damped runs, runs of a few revolutions), not for an undamped long run of a
         parametrically unstable case, whose late revolutions depend on every last digit.
+        ``"reuse"``: the Jacobian kept from step to step (recomputed when the Newton iteration
+        contracts slowly), the cheapest variant, within ~1e-7 relative of ``"full"``; the same
+        caveat.
+    linear_solver : {"exudyn_dense", "eigen_dense", "eigen_sparse"}, optional
+        Factorisation of the Newton steps; default that of the variant (``"full"``: Exudyn's
+        dense LU, ``"per_step"``: Eigen's sparse LU, ``"reuse"``: Eigen's dense LU).
+        ``"eigen_dense"`` with full Newton reproduces the default run to round-off (~1e-13
+        relative) at 50-75 % of its CPU; a run that amplifies round-off (see ``newton``)
+        still depends on the choice.
 
     Returns
     -------
@@ -316,7 +335,9 @@ def simulate(S, Z, r, L, elements=8, revolutions=2, dtheta_deg=None, spectral_ra
     if not isinstance(damp_axial, (bool, np.bool_)):
         raise ValueError(f"damp_axial must be True or False, got {damp_axial!r}")
     damp_axial = bool(damp_axial)
-    newton = choice("newton", newton, NEWTON)
+    newton = _name("newton", newton, NEWTON)
+    linear_solver = (DEFAULT_LINEAR_SOLVER[newton] if linear_solver is None
+                     else _name("linear_solver", linear_solver, LINEAR_SOLVERS))
     omega, M4 = physical_data(S, Z, r, L, rod)
 
     import exudyn as exu                     # imported here: heavy, and only this needs it
@@ -395,7 +416,7 @@ def simulate(S, Z, r, L, elements=8, revolutions=2, dtheta_deg=None, spectral_ra
     nsteps = int(round(revolutions * 360.0 / dtheta_deg))
     dtheta_deg = revolutions * 360.0 / nsteps            # the step actually used
     t_end = revolutions * 2 * PI / omega
-    ss = _settings(exu, nsteps, t_end, rho, newton)
+    ss = _settings(exu, nsteps, t_end, rho, newton, linear_solver)
     t0 = time.perf_counter()
     try:
         ok = mbs.SolveDynamic(ss, solverType=exu.DynamicSolverType.GeneralizedAlpha)
@@ -423,4 +444,5 @@ def simulate(S, Z, r, L, elements=8, revolutions=2, dtheta_deg=None, spectral_ra
                            chord=chord, piston=B[:, 0],
                            pin_force_x=np.einsum("ij,ij->i", Fr, ex),
                            pin_force_y=np.einsum("ij,ij->i", Fr, ey), curvature=curv,
-                           axial_strain=strain, wall_time=wall, newton=newton)
+                           axial_strain=strain, wall_time=wall, newton=newton,
+                           linear_solver=linear_solver)

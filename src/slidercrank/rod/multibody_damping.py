@@ -34,22 +34,44 @@ __all__ = ["rayleigh_beta", "first_bending_frequency", "free_decay", "FreeDecay"
 
 PI = np.pi
 #: Newton variants of the Exudyn runs (``newton`` of :func:`slidercrank.rod.multibody.simulate`).
-NEWTON = ("full", "per_step")
+NEWTON = ("full", "per_step", "reuse")
+#: Linear solvers of the Newton steps (``linear_solver`` of
+#: :func:`slidercrank.rod.multibody.simulate`): Exudyn's own dense LU, Eigen's dense LU with
+#: partial pivoting, Eigen's sparse LU.
+LINEAR_SOLVERS = ("exudyn_dense", "eigen_dense", "eigen_sparse")
+#: The linear solver each Newton variant uses unless told otherwise.
+DEFAULT_LINEAR_SOLVER = {"full": "exudyn_dense", "per_step": "eigen_sparse", "reuse": "eigen_dense"}
 
 
-def _settings(exu, nsteps, t_end, rho, newton="full"):
+def _settings(exu, nsteps, t_end, rho, newton="full", linear_solver=None):
     """Exudyn's generalized-alpha settings of every run of the rod: ``nsteps`` steps to ``t_end``
     (s), spectral radius ``rho``, sensors at every step, no files, one thread.
 
-    ``newton="full"``: full Newton (the Jacobian at every iteration) with the dense solver.
+    ``newton="full"``: full Newton (the Jacobian at every iteration), by default with Exudyn's
+    dense solver.
     ``newton="per_step"``: the Jacobian once per step (Exudyn's modified Newton with
-    ``modifiedNewtonJacUpdatePerStep``, recomputed whenever the iteration contracts slowly) and
-    Eigen's sparse LU, to the same Newton tolerances at a lower cost (a quarter to a third less
-    CPU in the book's runs, ``benchmarks/bench_multibody_newton.py``); the responses agree
-    with full Newton to ~1e-8 relative (``tests/test_perf_rod.py``), which only a run that
-    amplifies round-off (an undamped run over many revolutions of a parametrically unstable
-    case) can turn into a visible difference.
+    ``modifiedNewtonJacUpdatePerStep``, recomputed whenever the iteration contracts slowly), by
+    default with Eigen's sparse LU, to the same Newton tolerances at a lower cost (a quarter to
+    a third less CPU in the book's runs, ``benchmarks/bench_multibody_newton.py``); the
+    responses agree with full Newton to ~1e-8 relative (``tests/test_perf_rod.py``), which only
+    a run that amplifies round-off (an undamped run over many revolutions of a parametrically
+    unstable case) can turn into a visible difference.
+    ``newton="reuse"``: Exudyn's modified Newton with the Jacobian kept from step to step and
+    recomputed only when the iteration contracts slowly (by default with Eigen's dense LU):
+    the same Newton tolerances again, responses within ~1e-7 relative of full Newton
+    (``tests/test_multibody.py``), the cheapest variant for runs that do not amplify round-off.
+
+    ``linear_solver`` (a name of :data:`LINEAR_SOLVERS`, default
+    :data:`DEFAULT_LINEAR_SOLVER` of the variant) changes only the factorisation: Eigen's dense
+    LU gives full Newton's responses to round-off (~1e-13 relative) at 50-75 % of the CPU
+    of Exudyn's dense solver on these small systems.
     """
+    if newton not in NEWTON:
+        raise ValueError(f"newton must be one of {NEWTON!r}, got {newton!r}")
+    if linear_solver is None:
+        linear_solver = DEFAULT_LINEAR_SOLVER[newton]
+    if linear_solver not in LINEAR_SOLVERS:
+        raise ValueError(f"linear_solver must be one of {LINEAR_SOLVERS!r}, got {linear_solver!r}")
     ss = exu.SimulationSettings()
     ss.timeIntegration.numberOfSteps = nsteps
     ss.timeIntegration.endTime = t_end
@@ -57,12 +79,12 @@ def _settings(exu, nsteps, t_end, rho, newton="full"):
     ss.timeIntegration.generalizedAlpha.spectralRadius = rho
     if newton == "full":
         ss.timeIntegration.newton.useModifiedNewton = False
-    elif newton == "per_step":
-        ss.timeIntegration.newton.useModifiedNewton = True
-        ss.timeIntegration.newton.modifiedNewtonJacUpdatePerStep = True
-        ss.linearSolver.solverType = exu.LinearSolverType.EigenSparse
     else:
-        raise ValueError(f"newton must be one of {NEWTON!r}, got {newton!r}")
+        ss.timeIntegration.newton.useModifiedNewton = True
+        ss.timeIntegration.newton.modifiedNewtonJacUpdatePerStep = newton == "per_step"
+    ss.linearSolver.solverType = {"exudyn_dense": exu.LinearSolverType.EXUdense,
+                                  "eigen_dense": exu.LinearSolverType.EigenDense,
+                                  "eigen_sparse": exu.LinearSolverType.EigenSparse}[linear_solver]
     ss.solution.file.write = False
     ss.solution.sensors.writePeriod = t_end / nsteps
     ss.show.statistics = False

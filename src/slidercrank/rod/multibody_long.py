@@ -193,7 +193,8 @@ class FullSteadyState:
 
 
 def full_steady_state(S, Z, r, L, eta=0.02, tol=1e-2, max_revolutions=60, elements=8,
-                      dtheta_deg=None, rod: NeubauerRod = THESIS_ROD, c=None, newton="full"):
+                      dtheta_deg=None, rod: NeubauerRod = THESIS_ROD, c=None, newton="full",
+                      linear_solver=None):
     """Run the damped full model until the start transient has decayed below ``tol``.
 
     The transient of the linear model decays by its damped spectral radius ``rho`` per
@@ -213,7 +214,7 @@ def full_steady_state(S, Z, r, L, eta=0.02, tol=1e-2, max_revolutions=60, elemen
         Remaining share of the start transient, in (0, 0.5].
     max_revolutions : int, optional
         Cap on the run, >= 3; a ``ValueError`` if the damping is too light for it.
-    elements, dtheta_deg, rod, newton :
+    elements, dtheta_deg, rod, newton, linear_solver :
         As in :func:`slidercrank.rod.multibody.simulate`.
     c : float, optional
         Half depth of the section (in); default :func:`slidercrank.rod.steady_state.half_depth`.
@@ -238,7 +239,7 @@ def full_steady_state(S, Z, r, L, eta=0.02, tol=1e-2, max_revolutions=60, elemen
         raise ValueError(f"max_revolutions = {nmax} is too few: the transient needs {n} "
                          f"revolutions to decay to tol = {tol} (spectral radius {rho:.4f})")
     res = _mb.simulate(S, Z, r, L, elements=elements, revolutions=n, dtheta_deg=dtheta_deg,
-                       eta=eta, rod=rod, newton=newton)
+                       eta=eta, rod=rod, newton=newton, linear_solver=linear_solver)
     env = revolution_envelope(res.theta, res.midspan).max_abs.to_numpy()
     last = res.theta >= res.theta[-1] - 2 * PI - 1e-9
     stress = float(rod.E * c * np.max(np.abs(res.curvature[last])))

@@ -10,7 +10,7 @@ A row that disagrees says why; the chapter ``multibody.md`` measures each cause.
 A last row puts the thesis's "S = 0.11 is unstable" against fifty revolutions of the full model
 with light damping (eta = 0.01 of the first bending mode, Rayleigh damping): bounded or not.
 
-Runtime: two multibody runs of two revolutions and one of fifty (4 elements, 1 deg), about 2 s.
+Runtime: two multibody runs of two revolutions and one of fifty (4 elements, 1 deg), about 1 s.
 """
 from __future__ import annotations
 
@@ -29,13 +29,28 @@ S011_REL = 0.03      # "approximately 0.9"
 SPEED_REL = 0.01
 
 
+#: Factorisation of these runs' Newton steps: Eigen's dense LU gives the default runs' responses
+#: to round-off (~1e-13 relative) at a lower cost; none of these runs amplifies round-off.
+LINEAR_SOLVER = "eigen_dense"
+
+
 @lru_cache(maxsize=None)
-def runs():
-    """(Table 1 case, S = 0.11 case), the full model at its converged defaults, 2 revolutions."""
+def table1_run():
+    """The Table 1 case, the full model at its converged defaults, 2 revolutions (the multibody
+    chapter's default run, shared with it within a kernel)."""
     c = TABLE1
-    t1 = multibody.simulate(c.S, c.Z, c.r, c.L)
-    s011 = multibody.simulate(FIG11_UNSTABLE_S, 1.0, c.r, c.L)
-    return t1, s011
+    return multibody.simulate(c.S, c.Z, c.r, c.L, linear_solver=LINEAR_SOLVER)
+
+
+@lru_cache(maxsize=None)
+def s011_run():
+    """S = 0.11, Z = 1, the full model at its converged defaults, 2 revolutions."""
+    return multibody.simulate(FIG11_UNSTABLE_S, 1.0, TABLE1.r, TABLE1.L, linear_solver=LINEAR_SOLVER)
+
+
+def runs():
+    """(Table 1 case, S = 0.11 case): :func:`table1_run` and :func:`s011_run`."""
+    return table1_run(), s011_run()
 
 
 #: Damping ratio and length of the long S = 0.11 run.
@@ -46,12 +61,18 @@ LONG_REVOLUTIONS = 50
 SETTLED = 1e-3
 
 
+#: Newton variant of the long damped run: the Jacobian kept from step to step (damped, it does
+#: not amplify round-off; within ~1e-8 relative of full Newton here).
+LONG_NEWTON = "reuse"
+
+
 @lru_cache(maxsize=None)
 def long_run():
-    """S = 0.11, Z = 1 with damping LONG_ETA, LONG_REVOLUTIONS revolutions (4 elements, 1 deg)."""
+    """S = 0.11, Z = 1 with damping LONG_ETA, LONG_REVOLUTIONS revolutions (4 elements, 1 deg;
+    the multibody chapter's eta = 0.01 run, shared with it within a kernel)."""
     c = TABLE1
     return multibody.simulate(FIG11_UNSTABLE_S, 1.0, c.r, c.L, eta=LONG_ETA, elements=4,
-                              dtheta_deg=1.0, revolutions=LONG_REVOLUTIONS)
+                              dtheta_deg=1.0, revolutions=LONG_REVOLUTIONS, newton=LONG_NEWTON)
 
 
 def rows() -> list[Row]:
