@@ -287,3 +287,27 @@ def test_hill_eigs_direct_stebz_is_bitwise_scipy_eigh_tridiagonal():
                 ref = eigh_tridiagonal(d, e, eigvals_only=True, select="i",
                                        select_range=(0, want.size - 1))
                 assert np.array_equal(want, ref)
+
+
+def test_blocked_second_order_steps_are_bitwise_the_step_loop(monkeypatch):
+    """Small batches of second-order systems form a block of step exponentials at once: the
+    same monodromy, bit for bit, as the step-by-step loop (uniform, graded, per-point ends)."""
+    K = np.array([[3.0, 0.4], [0.4, 7.0]])
+    s = np.array([0.5, 1.0, 2.0])[:, None, None]
+
+    def A(t):
+        t = np.asarray(t)
+        Kt = s * K * (1 + 0.3 * np.cos(t))[..., None, None]
+        out = np.zeros(Kt.shape[:-2] + (4, 4))
+        out[..., :2, 2:] = np.eye(2)
+        out[..., 2:, :2] = -Kt
+        return out
+    t0 = np.array([0.0, 0.2, 0.5])
+    runs = [dict(t0=0.0, t1=2 * PI, steps=96), dict(t0=0.0, t1=PI, steps=64, graded=True),
+            dict(t0=t0, t1=t0 + 2.0, steps=40, graded=True)]
+    for kw in runs:
+        new = core.monodromy(A, exponential="second_order", **kw)
+        monkeypatch.setattr(core, "_SECOND_ORDER_BLOCKED", 0)
+        ref = core.monodromy(A, exponential="second_order", **kw)
+        monkeypatch.undo()
+        assert new.shape == (3, 4, 4) and np.array_equal(new, ref), kw

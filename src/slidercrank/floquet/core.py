@@ -152,6 +152,9 @@ def monodromy(A, t0=0.0, t1=2 * np.pi, steps=256, graded=False, exponential="gen
         return _magnus2(A, t0, t1, steps, graded, batch)
     m = d // 2
     Phi = np.broadcast_to(np.eye(d), batch + (d, d)).copy()
+    size = int(np.prod(batch, dtype=np.int64)) if batch else 1
+    if exponential == "second_order" and size <= _SECOND_ORDER_BLOCKED:
+        return _second_order_blocked(A, t0, t1, steps, graded, batch, Phi, m)
     for j in range(steps):
         ta, tb, h = _points(t0, t1, j, steps, graded)
         A1, A2 = np.asarray(A(ta)), np.asarray(A(tb))
@@ -164,6 +167,31 @@ def monodromy(A, t0=0.0, t1=2 * np.pi, steps=256, graded=False, exponential="gen
             Eb = _expm_general(hh * (_CF2 * A1 + _CF1 * A2))
             Ea = _expm_general(hh * (_CF1 * A1 + _CF2 * A2))
         Phi = Ea @ (Eb @ Phi)
+    return Phi
+
+
+def _second_order_blocked(A, t0, t1, steps, graded, batch, Phi, m):
+    """The second-order Magnus loop of :func:`monodromy` with the coefficients and the step
+    exponentials of a block of steps formed at once (a small batch otherwise pays Python per
+    step); every exponential is the one of the step-by-step loop and the product is taken in
+    the same order, so the result is the same to the last bit."""
+    d = 2 * m
+    per = int(np.prod(batch, dtype=np.int64)) if batch else 1
+    block = max(1, min(steps, _BLOCK_POINTS // (per * d)))  # per <= _SECOND_ORDER_BLOCKED
+    shape = tuple(batch) + (d, d)
+    for j0 in range(0, steps, block):
+        js = range(j0, min(steps, j0 + block))
+        ta, tb, h = _points_block(t0, t1, js, steps, graded)
+        A1 = np.stack([np.broadcast_to(np.asarray(A(t)), shape) for t in ta])
+        A2 = np.stack([np.broadcast_to(np.asarray(A(t)), shape) for t in tb])
+        h = np.array(h, dtype=float)                    # (block,) + the shape of one h
+        hh = h.reshape(h.shape + (1,) * (A1.ndim - h.ndim))
+        P = 0.5 * h                                     # expm_second_order appends (1, 1)
+        P = P.reshape(P.shape + (1,) * (A1.ndim - 2 - P.ndim))
+        Eb = expm_second_order(P, -(hh * (_CF2 * A1 + _CF1 * A2))[..., m:, :m])
+        Ea = expm_second_order(P, -(hh * (_CF1 * A1 + _CF2 * A2))[..., m:, :m])
+        for i in range(len(js)):
+            Phi = Ea[i] @ (Eb[i] @ Phi)
     return Phi
 
 
@@ -183,6 +211,9 @@ def _points(t0, t1, j, steps, graded):
 
 #: Batch points x steps per block of the step-vectorised 2 x 2 Magnus product (memory bound).
 _BLOCK_POINTS = 1 << 12
+#: Largest batch whose second-order steps are formed a block at a time (larger batches gain
+#: nothing: their per-step arrays are large already).
+_SECOND_ORDER_BLOCKED = 128
 
 
 def _points_block(t0, t1, js, steps, graded):
