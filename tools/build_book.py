@@ -75,6 +75,11 @@ ORDER = [
 ]
 
 
+#: Pages executed after all the others: they read the build's record of them
+#: (``_build/notebook_times.json``).
+LAST = ("book/build_times",)
+
+
 def toc_files(toc: dict) -> list[str]:
     files = [toc["root"]]
     for part in toc.get("parts", [{"chapters": toc.get("chapters", [])}]):
@@ -229,6 +234,8 @@ def main(argv: list[str]) -> int:
         os.environ.setdefault(var, "1")
 
     pages = notebooks()
+    last = [p for p in pages if p.relative_to(ROOT).with_suffix("").as_posix() in LAST]
+    pages = [p for p in pages if p not in last]
     t0 = time.perf_counter()
     # kernels forked from one process that imported the libraries once (tools/kernel_zygote.py);
     # the first (longest) page starts an ordinary kernel at once while the zygote imports
@@ -241,7 +248,7 @@ def main(argv: list[str]) -> int:
     times: dict[str, float] = {}
     cpus: dict[str, float] = {}
     failed = []
-    print(f"build_book: executing {len(pages)} notebooks, {jobs} at a time"
+    print(f"build_book: executing {len(pages) + len(last)} notebooks, {jobs} at a time"
           + (", kernels forked from a preloaded process" if zygote else ""), flush=True)
     try:
         with ProcessPoolExecutor(max_workers=jobs) as pool:
@@ -253,6 +260,20 @@ def main(argv: list[str]) -> int:
             cache = get_cache(str(CACHE))
             _collect(futures, cache, times, cpus, failed, t0)
         preload = zygote.wait_ready() if zygote else {}
+        record = BUILD / "notebook_times.json"
+
+        def write_record():
+            record.write_text(json.dumps({"wall_s": time.perf_counter() - t0, "jobs": jobs,
+                                          "pages": times, "cpu_s": cpus,
+                                          "zygote_cpu_s": preload.get("cpu_s", 0.0)}, indent=1))
+
+        # the pages that report on the others run once the others are done
+        if last and not failed:
+            write_record()
+            with ProcessPoolExecutor(max_workers=1) as pool:
+                futures = [pool.submit(execute, str(p), timeout, zygote.sock if zygote else None)
+                           for p in last]
+                _collect(futures, cache, times, cpus, failed, t0)
     finally:
         if zygote:
             zygote.stop()
@@ -267,9 +288,8 @@ def main(argv: list[str]) -> int:
           f" ({sum(cpus.values()):.1f} s CPU"
           + (f", plus {zcpu:.1f} s for the zygote's imports" if zygote else "")
           + f") in {wall:.1f} s wall", flush=True)
-    (BUILD / "notebook_times.json").write_text(json.dumps({"wall_s": wall, "jobs": jobs,
-                                                           "pages": times, "cpu_s": cpus,
-                                                           "zygote_cpu_s": zcpu}, indent=1))
+    write_record()
+    pages += last
 
     write_config()
     # jupyter-book's command line has no -j: run it with its build_sphinx given jobs=N, so Sphinx
