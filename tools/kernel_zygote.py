@@ -16,8 +16,16 @@ one *zygote* process that imports the stack once and then forks a fresh kernel f
   matplotlib inline backend are set up by ipykernel as in any kernel;
 * a kernel spec whose command is anything else is launched the ordinary way.
 
+What differs from a kernel started from scratch, and why it does not matter here: the modules
+are already in ``sys.modules``; the warning filters that those modules add when imported stand
+behind the ones IPython adds when the kernel starts instead of in front of them (the only such
+IPython filter that concerns a RuntimeWarning ignores one message of the trio library, which the
+book does not use); numpy's legacy global random state and Python's hash seed are the zygote's
+(neither the package nor the chapters draw random numbers; Python's own ``random`` reseeds
+itself in a forked child).
+
 The two builds of ``make test`` compare every page's text (``tools/glued_values.py``), and
-``tests/test_build.py`` checks that a notebook gives the same outputs in a forked and in an
+``tests/test_kernel_zygote.py`` checks that a notebook gives the same outputs in a forked and in an
 ordinary kernel.  ``SLIDERCRANK_FORK_KERNELS=0`` turns the zygote off.
 
 Protocol: the zygote listens on a Unix socket; each request is one connection carrying one JSON
@@ -27,7 +35,6 @@ kernel has exited, ``null`` before).  Only the zygote can reap its children, so 
 """
 from __future__ import annotations
 
-import asyncio
 import json
 import os
 import resource
