@@ -311,3 +311,22 @@ def test_blocked_second_order_steps_are_bitwise_the_step_loop(monkeypatch):
         ref = core.monodromy(A, exponential="second_order", **kw)
         monkeypatch.undo()
         assert new.shape == (3, 4, 4) and np.array_equal(new, ref), kw
+
+
+def test_vector_t_coefficients_give_bitwise_the_pointwise_calls():
+    """A 2 x 2 coefficient flagged ``_vector_t`` is called once per block of steps with an
+    array of angles: the same monodromy, bit for bit, as calling it angle by angle."""
+    from slidercrank.rod import mathieu
+
+    SS, ZZ = np.meshgrid(np.linspace(0.02, 0.4, 9), np.linspace(0.0, 2.0, 4))
+    cases = [(mathieu._modal_A(1, SS, ZZ), 0.0, PI, 64, False),
+             (mathieu._modal_A(2, SS, ZZ, eta=np.full(SS.shape, 0.05)), 0.0, 2 * PI, 80, False),
+             (mathieu._modal_A(1, SS, ZZ, eta=np.full(SS.shape, 0.1)), 0.2 + 0 * SS, 1.9 + SS, 30,
+              True),
+             (mathieu._modal_A(1, 0.11, 1.0), 0.0, PI, 256, False)]
+    for A, t0, t1, steps, graded in cases:
+        assert A._vector_t
+        shape = np.broadcast_shapes(np.shape(t0), np.shape(t1), SS.shape if np.ndim(A(0.0)[2]) else ())
+        new = core.monodromy(A, t0, t1, steps, graded=graded, shape=shape)
+        ref = core.monodromy(lambda t: A(t), t0, t1, steps, graded=graded, shape=shape)
+        assert np.array_equal(new, ref)

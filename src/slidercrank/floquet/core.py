@@ -107,7 +107,10 @@ def monodromy(A, t0=0.0, t1=2 * np.pi, steps=256, graded=False, exponential="gen
         ``A(t)`` for ``t`` a float or an array of the batch shape, returning the coefficient
         matrix, shape ``batch + (d, d)`` (or ``(d, d)``, broadcast); for 2 x 2 systems also a
         tuple ``(a00, a01, a10, a11)`` of scalars or batch arrays.  Periodic for a monodromy;
-        any ``t0 < t1`` otherwise.
+        any ``t0 < t1`` otherwise.  A 2 x 2 tuple-form ``A`` that is pointwise in ``t`` may
+        carry the attribute ``_vector_t = True``: it is then also called with an array of
+        angles of shape ``(steps,) + (1,) * len(batch)`` and returns entries of that shape
+        broadcast against the batch (fewer Python calls for small batches).
     t0, t1 : float or array_like
         Interval ends, scalars or arrays of the batch shape (per-point intervals).
     steps : int
@@ -254,8 +257,15 @@ def _magnus2(A, t0, t1, steps, graded, batch):
         h = _stack_steps(h, batch)
         s = np.sqrt(3.0) / 12.0 * h * h
         hh = 0.5 * h
-        a, b, c, d = (_stack_steps(v, batch) for v in zip(*(_entries(A(t)) for t in ta)))
-        e, f, g, k = (_stack_steps(v, batch) for v in zip(*(_entries(A(t)) for t in tb)))
+        if getattr(A, "_vector_t", False):
+            # A takes all the block's angles at once, shaped (steps,) + (1,) * len(batch) (or
+            # (steps,) + batch for per-point ends), and is pointwise in t: the same numbers
+            tsh = (len(js),) + ((1,) * len(batch) if np.ndim(ta[0]) == 0 else np.shape(ta[0]))
+            a, b, c, d = _entries(A(np.array(ta, dtype=float).reshape(tsh)))
+            e, f, g, k = _entries(A(np.array(tb, dtype=float).reshape(tsh)))
+        else:
+            a, b, c, d = (_stack_steps(v, batch) for v in zip(*(_entries(A(t)) for t in ta)))
+            e, f, g, k = (_stack_steps(v, batch) for v in zip(*(_entries(A(t)) for t in tb)))
         # Omega = h/2 (A1 + A2) + sqrt(3)/12 h^2 [A2, A1]  (constant 0/1 entries skip work)
         o00 = _add(_mul(hh, _add(a, e)), _mul(s, _sub(_add(_mul(e, a), _mul(f, c)), _add(_mul(a, e), _mul(b, g)))))
         o01 = _add(_mul(hh, _add(b, f)), _mul(s, _sub(_add(_mul(e, b), _mul(f, d)), _add(_mul(a, f), _mul(b, k)))))

@@ -117,6 +117,7 @@ def _modal_A(n, S, Z, eta=None, shift=0.0):
         if eta is None:
             return 0.0, 1.0, -k, 0.0
         return 0.0, 1.0, -k, -_damping_diag(k, n, S, eta, False)
+    A._vector_t = True             # pointwise in t (floquet.core.monodromy)
     return A
 
 

@@ -120,6 +120,19 @@ class _System:
             vals = _A(np.array(missing), self.Z, self.r, self.L, self.force, self.modes)
             self._cache.update(zip(missing, vals))
 
+    def a11(self, t):
+        """``A_11`` at a crank angle, or at an array of cached angles (same shape)."""
+        if np.ndim(t) == 0:
+            return self.a(t)[0, 0]
+        return np.array([self.a(x)[0, 0] for x in np.ravel(t).tolist()]).reshape(np.shape(t))
+
+    def _one_mode(self, kS):
+        """``t -> (0, 1, -(kS + A_11(t)), 0)``, pointwise in t (also for arrays of angles)."""
+        def A(t):
+            return (0.0, 1.0, -(kS + self.a11(t)), 0.0)
+        A._vector_t = True
+        return A
+
     def _block(self, S, C=None):
         """``t -> [[0, I], [-(S D + A(t)), -C]]`` for a batch of S (N > 1 or damped)."""
         N = self.modes
@@ -140,8 +153,7 @@ class _System:
         self.prefill(PI, self.steps)
         if self.modes == 1:
             kS = self.D[0] * S
-            return _core.monodromy(lambda t: (0.0, 1.0, -(kS + self.a(t)[0, 0]), 0.0), 0.0, PI,
-                                   self.steps, shape=S.shape)
+            return _core.monodromy(self._one_mode(kS), 0.0, PI, self.steps, shape=S.shape)
         return _core.monodromy(self._block(S), 0.0, PI, self.steps, exponential="second_order",
                                shape=S.shape)
 

@@ -465,8 +465,9 @@ def stability_chart(S_values, Z_values, axial_force="exact", r=2.0, L=12.0, eta=
     dZ = ZZ - Z0
 
     def A(t):
-        a0 = s0.a(t)[0, 0]
-        return (0.0, 1.0, -(kS + a0 + dZ * (s1.a(t)[0, 0] - a0)), 0.0)
+        a0 = s0.a11(t)
+        return (0.0, 1.0, -(kS + a0 + dZ * (s1.a11(t) - a0)), 0.0)
+    A._vector_t = True
 
     Phi = _core.monodromy(A, 0.0, PI, steps, shape=SS.shape)
     m00, m01, m10, m11 = Phi[..., 0, 0], Phi[..., 0, 1], Phi[..., 1, 0], Phi[..., 1, 1]
