@@ -433,3 +433,37 @@ def test_unstable_case_is_refused_with_the_reason():
     # gets the ValueError naming the limit, not numpy's overflow warning
     with pytest.raises(ValueError, match="^the Newmark solution is not finite: the case is unstable"):
         fem.solve_fem(0.0005, 1.0, 2.0, L, elements=4, steps_per_rev=90, revolutions=30)
+
+
+def test_timoshenko_stage_coefficients_at_once_match_the_per_angle_loop():
+    """``timoshenko.modal_sum`` forms K and F at the three RK4 stage angles of every step in one
+    array call; the per-angle loop it replaced (reference below) gives the same response to
+    rounding (scalar and array powers may differ in the last bit of F)."""
+    from slidercrank.rod import modal, timoshenko as tim
+
+    S_, Z_, r_, L_, k_, sh = 0.2, 1.5, 2.0, 12.0, 1.2, 3.1
+    new = tim.modal_sum(S_, Z_, r_, L_, k_, sh, modes=(1, 3), steps_per_rev=360)
+    n = np.array([1, 3])
+    Kmax = tim._K(S_, Z_, L_, k_, sh, n[:, None], np.array([1.0]))[:, 0]
+    sub = max(1, int(np.ceil(float(np.sqrt(np.max(np.linalg.eigvalsh(Kmax)))) * (2 * np.pi / 360) / 2.0)))
+    h = 2 * np.pi / (360 * sub)
+    thetas = h * np.arange(360 * sub * 2 + 1)
+
+    def acc(th, y):
+        K = tim._K(S_, Z_, L_, k_, sh, n[:, None], np.cos(np.atleast_1d(th)))[:, 0]
+        a = -np.einsum("mij,mj->mi", K, y[:, :2])
+        a[:, 0] += modal.modal_forcing(n, th, r_, L_)
+        return np.concatenate([y[:, 2:], a], axis=1)
+    y, out = np.zeros((2, 4)), [np.zeros(2)]
+    for s in range(thetas.size - 1):
+        t = thetas[s]
+        k1 = acc(t, y)
+        k2 = acc(t + 0.5 * h, y + 0.5 * h * k1)
+        k3 = acc(t + 0.5 * h, y + 0.5 * h * k2)
+        k4 = acc(t + h, y + h * k3)
+        y = y + (h / 6.0) * (k1 + 2 * k2 + 2 * k3 + k4)
+        if (s + 1) % sub == 0:
+            out.append(y[:, 0])
+    ref = np.array(out) @ np.sin(n * np.pi / 2)
+    np.testing.assert_array_equal(new.theta, thetas[::sub])
+    np.testing.assert_allclose(new.midspan, ref, rtol=0, atol=1e-13 * np.abs(ref).max())

@@ -176,21 +176,28 @@ def modal_sum(S, Z, r, L, radius_of_gyration, shear, modes=(1, 3, 5, 7, 9), revo
     steps = N0 * sub * revolutions
     thetas = h * np.arange(steps + 1)
 
-    def acc(th, y):
-        K = _K(S, Z, L, k, shear, n[:, None], np.cos(np.atleast_1d(th)))[:, 0]
-        F = modal.modal_forcing(n, th, r, L)
+    # K and F depend on the angle alone: at the three stage angles of every step, at once (the
+    # same numbers as one angle at a time; the stage angles are formed as in the loop)
+    t0 = thetas[:-1]
+    stage = {}
+    for key, th in (("0", t0), ("h/2", t0 + 0.5 * h), ("h", t0 + h)):
+        Ks = _K(S, Z, L, k, shear, n[:, None], np.cos(th))                 # (m, steps, 2, 2)
+        stage[key] = (np.ascontiguousarray(np.swapaxes(Ks, 0, 1)),         # (steps, m, 2, 2)
+                      np.ascontiguousarray(modal.modal_forcing(n[:, None], th[None, :], r, L).T))
+
+    def acc(K, F, y):
         a = -np.einsum("mij,mj->mi", K, y[:, :2])
         a[:, 0] += F
         return np.concatenate([y[:, 2:], a], axis=1)
 
+    (K0, F0), (Kh, Fh), (K1, F1) = stage["0"], stage["h/2"], stage["h"]
     y = np.zeros((n.size, 4))
     out = np.zeros((N0 * revolutions + 1, n.size))
     for s in range(steps):
-        t = thetas[s]
-        k1 = acc(t, y)
-        k2 = acc(t + 0.5 * h, y + 0.5 * h * k1)
-        k3 = acc(t + 0.5 * h, y + 0.5 * h * k2)
-        k4 = acc(t + h, y + h * k3)
+        k1 = acc(K0[s], F0[s], y)
+        k2 = acc(Kh[s], Fh[s], y + 0.5 * h * k1)
+        k3 = acc(Kh[s], Fh[s], y + 0.5 * h * k2)
+        k4 = acc(K1[s], F1[s], y + h * k3)
         y = y + (h / 6.0) * (k1 + 2 * k2 + 2 * k3 + k4)
         if (s + 1) % sub == 0:
             out[(s + 1) // sub] = y[:, 0]
