@@ -320,3 +320,44 @@ def test_blocked_gauss_collocation_is_bitwise_the_stepwise_recursion(equation, m
     w_ref, q_ref = _converged_stepwise(S, Z, R, L, equation, 50, steps, k, modes)
     w, q = beam._converged(S, Z, R, L, equation, 50, steps, k, modes)
     assert np.array_equal(q, q_ref) and np.array_equal(w, w_ref)
+
+
+def _neubauer1963_sliced(S, Z, r, L, equation, intervals, steps, k):
+    """The banded recursion as first written (fresh slices of the padded vector every step)."""
+    from scipy.linalg import cholesky_banded, get_lapack_funcs
+
+    h, f, fp, g = beam._fd_coefficients(S, Z, r, L, equation, intervals, steps, k)
+    n = intervals - 1
+    a = h**4 / k**2
+    ab = np.empty((2, n))
+    ab[0, :], ab[1, :] = -1.0, 2.0 + a
+    cb = cholesky_banded(ab, lower=False)
+    pbtrs, = get_lapack_funcs(("pbtrs",), (cb,))
+    gam = 2.0 - 2.0 * a - 2.0 * h**2 * f
+    gam[:, 0] -= 1.0
+    gam[:, -1] -= 1.0
+    dlt, eps = -2.0 + h**2 * f, 0.5 * h**3 * fp
+    up, lo = dlt + eps, dlt - eps
+    up[:, -1] = 0.0
+    lo[:, 0] = 0.0
+    G = h**4 * g
+    W = np.zeros((steps + 1, n))
+    W[1] = 0.5 * pbtrs(cb, G[0], lower=0)[0]
+    wp = np.zeros(n + 4)
+    for kk in range(1, steps):
+        w = W[kk]
+        wp[2:-2] = w
+        Bw = gam[kk] * w + up[kk] * wp[3:-1] + lo[kk] * wp[1:-3] + wp[4:] + wp[:-4]
+        W[kk + 1] = pbtrs(cb, G[kk] - Bw, lower=0)[0] - W[kk - 1]
+    full = np.zeros((steps + 1, intervals + 1))
+    full[:, 1:-1] = W
+    return full
+
+
+@pytest.mark.parametrize("equation, intervals, dtheta_deg", [("22", 40, 0.25), ("20", 20, 0.5),
+                                                             ("exact_tension", 50, 1.0)])
+def test_banded_recursion_is_bitwise_the_sliced_loop(equation, intervals, dtheta_deg):
+    k = np.radians(dtheta_deg)
+    steps = int(round(720 / dtheta_deg))
+    ref = _neubauer1963_sliced(S, Z, R, L, equation, intervals, steps, k)
+    assert np.array_equal(beam._neubauer1963(S, Z, R, L, equation, intervals, steps, k), ref)

@@ -292,9 +292,16 @@ def _converged(S, Z, r, L, equation, intervals, steps, k, modes):
         big[:, m:, m:] = I + A2[1, 1] * K2b
         F1, F2 = MF[:, 0], MF[:, 1]
         G00, G01, G10, G11 = A2[0, 0] * F1, A2[0, 1] * F2, A2[1, 0] * F1, A2[1, 1] * F2
+        rhs = np.empty(2 * m)
+        r1, r2 = rhs[:m], rhs[m:]
         for i, s in enumerate(range(s0, s1)):
             qs = q[s]
-            rhs = np.concatenate([qs + c1 * v + G00[i] + G01[i], qs + c2 * v + G10[i] + G11[i]])
+            np.add(qs, c1 * v, out=r1)
+            r1 += G00[i]
+            r1 += G01[i]
+            np.add(qs, c2 * v, out=r2)
+            r2 += G10[i]
+            r2 += G11[i]
             Q = np.linalg.solve(big[i], rhs)
             acc1, acc2 = F1[i] - K1b[i] @ Q[:m], F2[i] - K2b[i] @ Q[m:]
             V1 = v + k * (a11 * acc1 + a12 * acc2)

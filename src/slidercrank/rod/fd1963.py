@@ -84,13 +84,15 @@ def _neubauer1963(S, Z, r, L, equation, intervals, steps, k):
     u, info = pbtrs(cb, G[0], lower=0)              # solves (-A) u = G^0, i.e. u = -A^-1 G^0
     W[1] = 0.5 * u
     wp = np.zeros(n + 4)                             # w_-1 .. w_(n+2)
+    # views of wp, made once: wp[2:-2] is w, the others its neighbours
+    mid, right, left, right2, left2 = wp[2:-2], wp[3:-1], wp[1:-3], wp[4:], wp[:-4]
     for kk in range(1, steps):
         w = W[kk]
-        wp[2:-2] = w        # wp[0], wp[-1] stay 0: the ghosts are folded into gam's -1
-        Bw = gam[kk] * w + up[kk] * wp[3:-1] + lo[kk] * wp[1:-3] + wp[4:] + wp[:-4]
+        mid[:] = w          # wp[0], wp[-1] stay 0: the ghosts are folded into gam's -1
+        Bw = gam[kk] * w + up[kk] * right + lo[kk] * left + right2 + left2
         # A (w^(k+1) + w^(k-1)) = B w^k - G  ->  (-A) s = G - B w^k
         s, info = pbtrs(cb, G[kk] - Bw, lower=0)
-        W[kk + 1] = s - W[kk - 1]
+        np.subtract(s, W[kk - 1], out=W[kk + 1])
     full = np.zeros((steps + 1, intervals + 1))
     full[:, 1:-1] = W
     return full
