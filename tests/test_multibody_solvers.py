@@ -104,6 +104,8 @@ def test_full_steady_state_passes_the_solver_on():
 @pytest.mark.parametrize("kw", [
     dict(S=0.2, Z=1.5),
     dict(S=0.11, Z=1.0, eta=0.02, elements=4, dtheta_deg=1.0, revolutions=6),
+    # nearly inextensible rod, undamped (the chapter's thirty-revolution run, shortened)
+    dict(S=0.11, Z=1.0, axial_stiffness_factor=100.0, elements=8, dtheta_deg=0.5, revolutions=4),
 ])
 def test_reuse_is_full_newton_to_the_tolerance(kw):
     ref = mb.simulate(r=R, L=L, **kw)

@@ -189,7 +189,7 @@ def _S_of_omega(omega):
 def _full_peaks(S):
     # two revolutions from the linear start: round-off is not amplified, so the cheapest Newton
     # variant (the Jacobian kept from step to step, Eigen's dense LU) gives the peaks of full
-    # Newton to the Newton tolerance (~1e-7 relative, tests/test_multibody_solvers.py)
+    # Newton to the Newton tolerance (~1e-8 relative, tests/test_multibody_solvers.py)
     return main_peak_values(multibody.simulate(S, 1.0, 2.0, 12.0, newton="reuse"))
 
 

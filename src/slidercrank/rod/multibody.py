@@ -302,8 +302,8 @@ def simulate(S, Z, r, L, elements=8, revolutions=2, dtheta_deg=None, spectral_ra
         amplified (damped runs, runs of a few revolutions), not for an undamped long run of a
         parametrically unstable case, whose late revolutions depend on every last digit.
         ``"reuse"``: the Jacobian kept from step to step (recomputed when the Newton iteration
-        contracts slowly), the cheapest variant, within ~1e-7 relative of ``"full"``; the same
-        caveat.
+        contracts slowly), the cheapest variant, within 1e-8 to 1e-6 relative of ``"full"``; the
+        same caveat.
     linear_solver : {"exudyn_dense", "eigen_dense", "eigen_sparse"}, optional
         Factorisation of the Newton steps; default that of the variant (``"full"``: Exudyn's
         dense LU, ``"per_step"``: Eigen's sparse LU, ``"reuse"``: Eigen's dense LU).

@@ -58,8 +58,8 @@ def _settings(exu, nsteps, t_end, rho, newton="full", linear_solver=None):
     unstable case) can turn into a visible difference.
     ``newton="reuse"``: Exudyn's modified Newton with the Jacobian kept from step to step and
     recomputed only when the iteration contracts slowly (by default with Eigen's dense LU):
-    the same Newton tolerances again, responses within ~1e-7 relative of full Newton
-    (``tests/test_multibody.py``), the cheapest variant for runs that do not amplify round-off.
+    the same Newton tolerances again, responses within 1e-8 to 1e-6 relative of full Newton
+    (``tests/test_multibody_solvers.py``), the cheapest variant for runs that do not amplify round-off.
 
     ``linear_solver`` (a name of :data:`LINEAR_SOLVERS`, default
     :data:`DEFAULT_LINEAR_SOLVER` of the variant) changes only the factorisation: Eigen's dense
