@@ -126,3 +126,17 @@ def test_switch_turns_the_zygote_off(monkeypatch):
     assert not kz.enabled()
     monkeypatch.setenv(kz.ENV_SWITCH, "1")
     assert kz.enabled() == hasattr(os, "fork")
+
+
+def test_prepare_builds_every_derivation_once():
+    """The zygote's derivations are the ones the solvers look up: after ``prepare`` each cache
+    holds its entries, and a solver's lookup returns the very object built there."""
+    from slidercrank.pendulum import _derivations, _flow, flow, symbolic
+
+    _derivations.prepare()
+    assert symbolic._coefficient_functions.cache_info().currsize >= len(_derivations.VARIANTS)
+    before = symbolic._coefficient_functions.cache_info().hits
+    assert symbolic._coefficient_functions(1, True) is symbolic._coefficient_functions(1, True)
+    assert symbolic._coefficient_functions.cache_info().hits == before + 2
+    assert flow.rhs_functions.cache_info().currsize == 1 and _flow.kernels.cache_info().currsize == 1
+    assert "slidercrank.pendulum._derivations:prepare" in kz.PREPARE

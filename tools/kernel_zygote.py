@@ -6,9 +6,11 @@ kernels numba loads from its cache).  Measured on the 2-core development machine
 4 s of CPU per kernel: a third of the CPU of a whole-book build.  ``make book`` therefore starts
 one *zygote* process that imports the stack once and then forks a fresh kernel for each page:
 
-* the zygote only imports modules; it creates no IPython shell, no ZMQ context, no thread, no
-  figure, and computes nothing, so each forked kernel starts in the state of a fresh interpreter
-  that has run those imports (module import has no side effect on results);
+* the zygote imports modules and builds the package's symbolic derivations (``PREPARE``: the
+  averaged Lagrangians, the generated right-hand sides, the compiled flow module, about 4 s that
+  every pendulum page paid again); it creates no IPython shell, no ZMQ context, no thread, no
+  figure, and computes no result, so each forked kernel starts in the state of a fresh
+  interpreter that has run those imports and derivations (neither has a side effect on results);
 * the child becomes exactly the kernel the kernel spec would have started: ``python -m
   ipykernel_launcher -f <connection file>`` with the environment and working folder jupyter_client
   gives it (a new session, stdin from ``/dev/null``); IPython's start-up, the venv's kernel
@@ -59,6 +61,9 @@ PRELOAD = (
     "scipy.interpolate", "scipy.signal", "scipy.sparse", "scipy.sparse.linalg", "scipy.stats",
     "pandas", "matplotlib", "matplotlib.pyplot", "sympy", "numba", "exudyn",
 )
+#: derivations of the package (symbolic and generated code, no model numbers) built once in the
+#: zygote, as ``module:function`` called without arguments
+PREPARE = ("slidercrank.pendulum._derivations:prepare",)
 #: the package's modules that only the documentation build uses
 SKIP = ("slidercrank.presentation._sphinx",)
 ENV_SWITCH = "SLIDERCRANK_FORK_KERNELS"
@@ -92,6 +97,9 @@ def _preload() -> list[str]:
     for mod in pkgutil.walk_packages(slidercrank.__path__, "slidercrank."):
         if mod.name not in SKIP:
             importlib.import_module(mod.name)
+    for target in PREPARE:
+        module, func = target.split(":")
+        getattr(importlib.import_module(module), func)()
     # the zygote's own environment is not the kernels': each child gets the one it is given
     if os.environ.get("MPLBACKEND") == _INLINE:
         del os.environ["MPLBACKEND"]
