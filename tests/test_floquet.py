@@ -330,3 +330,14 @@ def test_vector_t_coefficients_give_bitwise_the_pointwise_calls():
         new = core.monodromy(A, t0, t1, steps, graded=graded, shape=shape)
         ref = core.monodromy(lambda t: A(t), t0, t1, steps, graded=graded, shape=shape)
         assert np.array_equal(new, ref)
+
+
+def test_trimmed_expm2_signals_overflow_like_expm2():
+    """A huge stiffness overflows the cosh of expm2 even where the cos is used; the trimmed
+    exponential raises the same FloatingPointError under ``over="raise"``."""
+    x = np.full(3, 1e4)
+    args = (np.zeros(3), x, -x, np.zeros(3))           # d2 = -1e8 < 0: the cos branch
+    for f in (core.expm2, core._expm2):
+        with np.errstate(over="raise"):
+            with pytest.raises(FloatingPointError):
+                f(*args)

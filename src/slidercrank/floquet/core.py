@@ -305,7 +305,9 @@ def _expm2(o00, o01, o10, o11):
     """:func:`expm2` with the same floating-point operations and results: the hyperbolic (or the
     trigonometric) functions are skipped when no entry uses them, and ``exp(tau)`` when every
     ``tau`` is exactly 0 (a traceless exponent, as for an undamped oscillator: ``exp(0) = 1`` and
-    every product with it is exact)."""
+    every product with it is exact).  The floating-point signals are those of :func:`expm2`
+    (its cosh overflows for huge ``x`` even where the cos is used: callers that run under
+    ``overflow_is_error`` report that as a too-large input)."""
     tau = 0.5 * (o00 + o11)
     m00 = o00 - tau
     d2 = m00 * m00 + o01 * o10
@@ -313,8 +315,12 @@ def _expm2(o00, o01, o10, o11):
     pos = d2 > 0
     if pos.all():
         ch, sn = np.cosh(x), np.sinh(x)
+        if not np.isfinite(x).all():
+            np.cos(x)       # expm2's unused cos: its invalid-value signal where x is inf
     elif not pos.any():
         ch, sn = np.cos(x), np.sin(x)
+        if x.max() > 710.0:
+            np.cosh(x)      # expm2's unused cosh: its overflow, raised where the caller asks
     else:
         ch, sn = np.where(pos, np.cosh(x), np.cos(x)), np.where(pos, np.sinh(x), np.sin(x))
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
