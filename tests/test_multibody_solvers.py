@@ -145,13 +145,13 @@ def test_scorecard_runs_are_the_default_runs_to_round_off():
 
 
 def test_accuracy_sweep_peaks_are_the_old_peaks():
-    """thesis_analysis._full_peaks (Jacobian kept over steps) against its old path (Jacobian
-    once per step, sparse LU) and against full Newton, to the Newton tolerance."""
+    """thesis_analysis._full_peaks (Eigen's dense LU) against its old path (sparse LU) to
+    round-off, and against full Newton to the Newton tolerance."""
     from slidercrank.reproduction import thesis_analysis as ta
     for S in (0.2, 0.13):
         old = ta.main_peak_values(mb.simulate(S, 1.0, R, L, newton="per_step"))
         full = ta.main_peak_values(mb.simulate(S, 1.0, R, L))
-        np.testing.assert_allclose(ta._full_peaks(S), old, rtol=1e-6, atol=0)
+        np.testing.assert_allclose(ta._full_peaks(S), old, rtol=1e-11, atol=0)
         np.testing.assert_allclose(ta._full_peaks(S), full, rtol=1e-6, atol=0)
 
 

@@ -187,10 +187,13 @@ def _S_of_omega(omega):
 
 @lru_cache(maxsize=None)
 def _full_peaks(S):
-    # two revolutions from the linear start: round-off is not amplified, so the cheapest Newton
-    # variant (the Jacobian kept from step to step, Eigen's dense LU) gives the peaks of full
-    # Newton to the Newton tolerance (~1e-8 relative, tests/test_multibody_solvers.py)
-    return main_peak_values(multibody.simulate(S, 1.0, 2.0, 12.0, newton="reuse"))
+    # two revolutions from the linear start: round-off is not amplified, so the cheaper Newton
+    # variant gives the same peaks (to ~1e-8 relative), factorised by Eigen's dense LU (the
+    # sparse LU's numbers to round-off, at a lower cost on this small system; the Jacobian kept
+    # over steps would be cheaper still, but moves Brent's stopping point of the speed limits,
+    # pinned in tests/golden/numbers.toml to 1e-6 rad/s, by a few 1e-6)
+    return main_peak_values(multibody.simulate(S, 1.0, 2.0, 12.0, newton="per_step",
+                                               linear_solver="eigen_dense"))
 
 
 @lru_cache(maxsize=None)
