@@ -250,10 +250,11 @@ def test_step_vectorised_magnus2_is_bitwise_the_stepwise_product(block, monkeypa
 
 def test_trimmed_expm2_is_bitwise_expm2():
     rng = np.random.default_rng(3)
-    for sign in (1.0, -1.0, 0.0):                 # all d2 > 0, all < 0, mixed
-        o00 = rng.normal(size=500) * 0.3
-        o01 = rng.uniform(0.1, 1.0, 500)
-        o10 = sign * rng.uniform(0.1, 4.0, 500) if sign else rng.normal(size=500) * 3
+    for sign, scale in ((1.0, 1.0), (-1.0, 1.0), (0.0, 1.0), (0.0, 1e-9), (-1.0, 1e-9)):
+        # all d2 > 0, all < 0, mixed; scale 1e-9: entries with x < 1e-8 (the series branch)
+        o00 = rng.normal(size=500) * 0.3 * scale
+        o01 = rng.uniform(0.1, 1.0, 500) * scale
+        o10 = (sign * rng.uniform(0.1, 4.0, 500) if sign else rng.normal(size=500) * 3) * scale
         for o11 in (-o00, rng.normal(size=500)):  # traceless (tau = 0) and not
             for a, b in zip(core._expm2(o00, o01, o10, o11), core.expm2(o00, o01, o10, o11)):
                 assert np.array_equal(a, b)

@@ -52,7 +52,8 @@ def expm2(o00, o01, o10, o11):
     """Exact exponential of stacked 2 x 2 matrices ``[[o00, o01], [o10, o11]]`` (entries as
     arrays of one broadcast shape); returns the four entries of ``exp``."""
     tau = 0.5 * (o00 + o11)
-    m00 = o00 - tau
+    traceless = not tau.any()
+    m00 = o00 if traceless else o00 - tau          # x - 0.0 is x, bit for bit
     d2 = m00 * m00 + o01 * o10          # = -det of the traceless part
     x = np.sqrt(np.abs(d2))
     pos = d2 > 0
@@ -309,7 +310,8 @@ def _expm2(o00, o01, o10, o11):
     (its cosh overflows for huge ``x`` even where the cos is used: callers that run under
     ``overflow_is_error`` report that as a too-large input)."""
     tau = 0.5 * (o00 + o11)
-    m00 = o00 - tau
+    traceless = not tau.any()
+    m00 = o00 if traceless else o00 - tau          # x - 0.0 is x, bit for bit
     d2 = m00 * m00 + o01 * o10
     x = np.sqrt(np.abs(d2))
     pos = d2 > 0
@@ -324,9 +326,13 @@ def _expm2(o00, o01, o10, o11):
     else:
         ch, sn = np.where(pos, np.cosh(x), np.cos(x)), np.where(pos, np.sinh(x), np.sin(x))
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-        sh = np.where(x < 1e-8, 1.0 + d2 / 6.0, sn / x)
-    if not tau.any():
-        return ch + sh * m00, sh * o01, sh * o10, ch - sh * m00
+        if x.min() >= 1e-8:                         # no entry takes the series branch
+            sh = sn / x
+        else:
+            sh = np.where(x < 1e-8, 1.0 + d2 / 6.0, sn / x)
+    if traceless:
+        shm = sh * m00
+        return ch + shm, sh * o01, sh * o10, ch - shm
     e = np.exp(tau)
     return e * (ch + sh * m00), e * sh * o01, e * sh * o10, e * (ch - sh * m00)
 
