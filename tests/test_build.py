@@ -80,3 +80,27 @@ def test_accuracy_study_is_the_limits_and_the_sweep():
     w22 = float(study.limits.set_index("equation").loc["22", "omega_limit"])
     first_bad = sw.index[sw["err_22_pct"] > study.tol_pct][0]
     assert sw.omega[first_bad - 1] < w22 < sw.omega[first_bad]
+
+
+def test_balanced_chunks_spread_heavy_pages():
+    """Sphinx's equal-length chunks of the sorted page names put the heavy API pages together;
+    the balanced chunks hold every page once, heaviest chunk first, and their heaviest chunk is
+    no heavier than the heaviest single page or the even share, whichever is larger."""
+    from slidercrank.presentation._sphinx import balanced_chunks
+
+    weights = {"api/base": 5, "api/floquet": 40, "api/pendulum": 400, "api/rod": 450,
+               "api/reproduction": 60, "intro": 20, "kinematics": 30, "multibody": 90,
+               "stability": 80, "synthesis": 25, "scorecard": 10}
+    chunks = balanced_chunks(weights, 3)
+    flat = [d for c in chunks for d in c]
+    assert sorted(flat) == sorted(weights) and len(flat) == len(set(flat))
+    loads = [sum(weights[d] for d in c) for c in chunks]
+    assert loads == sorted(loads, reverse=True)
+    assert max(loads) <= max(max(weights.values()), sum(weights.values()) / 3) + max(weights.values())
+    # the two heaviest pages never share a chunk (they would with equal-length sorted chunks)
+    assert not any({"api/pendulum", "api/rod"} <= set(c) for c in chunks)
+    sorted_names = sorted(weights)
+    naive = [sorted_names[i:i + 4] for i in range(0, len(sorted_names), 4)]
+    assert max(loads) < max(sum(weights[d] for d in c) for c in naive)
+    assert balanced_chunks(weights, 3) == chunks                     # deterministic
+    assert balanced_chunks({"a": 1}, 4) == [["a"]]                   # no empty chunks

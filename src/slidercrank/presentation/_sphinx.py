@@ -15,13 +15,25 @@
 * Adds ``book/_static/vendor`` (the pinned MathJax that ``mathjax_path`` in ``_config.yml`` points
   at) to ``html_static_path`` when the folder exists, so it is copied into ``_build/html/_static``;
   a throw-away book without it still builds (its pages then have no typeset math).
+* In a parallel build, imports the package's modules and myst-nb's execution cache in the main
+  process before the pages are read: Sphinx forks its readers from it, so autodoc's imports (about
+  2 s, most of the API pages' reading time) and the cache's (2 s) are paid once instead of once
+  per reader.
+* Balances the parallel read and write: Sphinx cuts the sorted page names into equal-length
+  chunks, which put every heavy API page (the autodoc of dozens of modules) into the first
+  chunk, read by one process while the other idles.  The chunks are instead filled heaviest page
+  first into the lightest chunk (weight: the page's source, plus the source of each module it
+  documents), and handed out heaviest chunk first.  Which process reads a page changes nothing
+  in what it produces.
 """
 from __future__ import annotations
 
+import importlib.util
 import os
+import re
 from pathlib import Path
 
-from .glue import BOOK_BUILD_ENV
+from ._env import BOOK_BUILD_ENV
 
 __all__: list[str] = []
 
@@ -76,9 +88,75 @@ def _declare_parallel_safe(app):
             ext.parallel_read_safe = True
 
 
+def _preload(app):
+    if app.parallel <= 1:
+        return
+    import importlib
+    import pkgutil
+
+    import slidercrank
+
+    for mod in pkgutil.walk_packages(slidercrank.__path__, "slidercrank."):
+        importlib.import_module(mod.name)
+    try:
+        import jupyter_cache.cache.main  # noqa: F401  (what myst-nb's cache mode reads with)
+    except ImportError:
+        pass
+
+
+_AUTOMODULE = re.compile(r"^\s*\.\. automodule:: (\S+)", re.M)
+#: autodoc's cost per byte of a documented module's source, relative to a byte of page source
+#: (measured: the API page of 25 rod modules reads in about as long as ten chapter pages)
+AUTODOC_WEIGHT = 4
+
+
+def _weight(app, docname: str) -> int:
+    try:
+        text = Path(app.env.doc2path(docname)).read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError):
+        return 0
+    w = len(text)
+    for mod in _AUTOMODULE.findall(text):
+        try:
+            origin = importlib.util.find_spec(mod).origin
+            w += AUTODOC_WEIGHT * os.path.getsize(origin)
+        except (ImportError, AttributeError, TypeError, ValueError, OSError):
+            pass
+    return w
+
+
+def balanced_chunks(weights: dict[str, int], n_chunks: int) -> list[list[str]]:
+    """``weights`` (page -> weight) dealt heaviest first into the lightest of ``n_chunks``
+    chunks (longest-processing-time scheduling); the chunks heaviest first, empty ones dropped."""
+    bins: list[list] = [[0, i, []] for i in range(max(1, n_chunks))]
+    for name in sorted(weights, key=lambda d: (-weights[d], d)):
+        b = min(bins, key=lambda x: (x[0], x[1]))
+        b[0] += weights[name]
+        b[2].append(name)
+    return [b[2] for b in sorted(bins, key=lambda x: (-x[0], x[1])) if b[2]]
+
+
+def _balance_chunks(app):
+    if app.parallel <= 1:
+        return
+    import sphinx.builders as builders
+
+    original = builders.make_chunks
+
+    def make_chunks(arguments, nproc, maxbatch=10):
+        chunks = original(arguments, nproc, maxbatch)
+        if not all(isinstance(a, str) for a in arguments) or len(chunks) < 2:
+            return chunks
+        return balanced_chunks({d: _weight(app, d) for d in arguments}, len(chunks))
+
+    builders.make_chunks = make_chunks
+
+
 def setup(app):
     os.environ[BOOK_BUILD_ENV] = "1"
     app.connect("builder-inited", _declare_parallel_safe)
+    app.connect("builder-inited", _preload)
+    app.connect("builder-inited", _balance_chunks)
     app.connect("config-inited", _add_vendor_static)
     from pybtex.plugin import register_plugin
 
