@@ -197,6 +197,71 @@ def jupyter_book(jobs: int, args: list[str]) -> None:
     jb_main()
 
 
+#: what the Sphinx phase imports (jupyter-book, Sphinx and the extensions the book loads), imported
+#: by this process while the kernels run so that the forked Sphinx starts without them
+SPHINX_MODULES = (
+    "nbformat", "jupyter_cache.cache.main", "jupyter_book.cli.main", "jupyter_book.sphinx",
+    "sphinx.application", "sphinx.ext.autodoc", "sphinx.ext.napoleon", "myst_nb.sphinx_ext",
+    "sphinx_book_theme", "pydata_sphinx_theme", "sphinxcontrib.bibtex", "sphinx_design",
+    "sphinx_togglebutton", "sphinx_copybutton", "sphinx_external_toc", "sphinx_multitoc_numbering",
+    "sphinx_jupyterbook_latex", "sphinx_thebe", "sphinx_comments",
+)
+
+
+def _import_for_sphinx() -> None:
+    import importlib
+    import pkgutil
+
+    for name in SPHINX_MODULES:
+        try:
+            importlib.import_module(name)
+        except ImportError:
+            pass
+    try:                             # autodoc's imports (presentation._sphinx does it otherwise)
+        import slidercrank
+    except ImportError:
+        return
+    for mod in pkgutil.walk_packages(slidercrank.__path__, "slidercrank."):
+        importlib.import_module(mod.name)
+
+
+def _forked(func, args, echo) -> int:
+    """Run ``func(*args)`` in a forked child whose stdout and stderr lines go to ``echo``; the
+    child's exit status (a SystemExit code, 1 on an exception)."""
+    import io
+    import threading
+
+    if threading.active_count() != 1:
+        raise RuntimeError("build_book: a thread is running; the Sphinx phase cannot be forked")
+    sys.stdout.flush()
+    sys.stderr.flush()
+    r, w = os.pipe()
+    pid = os.fork()
+    if pid == 0:                     # the child: Sphinx
+        code = 1
+        try:
+            os.close(r)
+            os.dup2(w, 1)
+            os.dup2(w, 2)
+            os.close(w)
+            sys.stdout = io.TextIOWrapper(io.FileIO(1, "w", closefd=False), line_buffering=True)
+            sys.stderr = sys.stdout
+            func(*args)
+            code = 0
+        except SystemExit as e:
+            code = e.code if isinstance(e.code, int) else (0 if e.code is None else 1)
+        except BaseException:
+            traceback.print_exc()
+        finally:
+            sys.stdout.flush()
+            os._exit(code)
+    os.close(w)
+    with os.fdopen(r, "r", errors="replace") as pipe:
+        for line in pipe:
+            echo(line)
+    return os.waitstatus_to_exitcode(os.waitpid(pid, 0)[1])
+
+
 def main(argv: list[str]) -> int:
     if argv[:1] == ["--jupyter-book"]:
         jupyter_book(int(argv[1]), argv[2:])
@@ -238,13 +303,16 @@ def main(argv: list[str]) -> int:
     pages = [p for p in pages if p not in last]
     t0 = time.perf_counter()
     # kernels forked from one process that imported the libraries once (tools/kernel_zygote.py);
-    # the first (longest) page starts an ordinary kernel at once while the zygote imports
+    # while it imports, this process imports what its workers and the Sphinx phase need
     import kernel_zygote
 
     zygote = None
     if kernel_zygote.enabled() and len(pages) > 1:
         zygote = kernel_zygote.Zygote()
         zygote.start()
+    import nbclient  # noqa: F401  (the workers fork from here: one import for both)
+    import nbformat  # noqa: F401
+
     times: dict[str, float] = {}
     cpus: dict[str, float] = {}
     failed = []
@@ -252,12 +320,13 @@ def main(argv: list[str]) -> int:
           + (", kernels forked from a preloaded process" if zygote else ""), flush=True)
     try:
         with ProcessPoolExecutor(max_workers=jobs) as pool:
-            futures = [pool.submit(execute, str(p), timeout, zygote.sock if zygote and i else None)
-                       for i, p in enumerate(pages)]
+            futures = [pool.submit(execute, str(p), timeout, zygote.sock if zygote else None)
+                       for p in pages]
             # imported while the first kernels run (2 s): the workers do not need it
             from jupyter_cache import get_cache
 
             cache = get_cache(str(CACHE))
+            _import_for_sphinx()
             _collect(futures, cache, times, cpus, failed, t0)
         preload = zygote.wait_ready() if zygote else {}
         record = BUILD / "notebook_times.json"
@@ -293,20 +362,21 @@ def main(argv: list[str]) -> int:
 
     write_config()
     # jupyter-book's command line has no -j: run it with its build_sphinx given jobs=N, so Sphinx
-    # reads and writes the pages on every core too
-    cmd = [sys.executable, str(Path(__file__).resolve()), "--jupyter-book", str(jobs),
-           "build", str(ROOT), "--all", "--config", str(CONFIG), *flags]
-    print(" ".join(cmd), flush=True)
+    # reads and writes the pages on every core too; in a child forked from this process, which
+    # imported jupyter-book, Sphinx's extensions and the package while the kernels ran
+    args = ["build", str(ROOT), "--all", "--config", str(CONFIG), *flags]
+    print("jupyter-book " + " ".join(args) + f"  (Sphinx on {jobs} processes)", flush=True)
     t1 = time.perf_counter()
     c1 = os.times()
-    import subprocess
-
-    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    cache.db.dispose()               # no database connection crosses the fork
     hits = 0
-    for line in proc.stdout:
+
+    def echo(line: str) -> None:
+        nonlocal hits
         sys.stdout.write(line)
         hits += "Using cached notebook" in line
-    rc = proc.wait()
+
+    rc = _forked(jupyter_book, (jobs, args), echo)
     c2 = os.times()
     sphinx_cpu = (c2.children_user - c1.children_user) + (c2.children_system - c1.children_system)
     print(f"build_book: Sphinx {time.perf_counter() - t1:.1f} s ({sphinx_cpu:.1f} s CPU);"
