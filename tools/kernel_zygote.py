@@ -7,7 +7,7 @@ kernels numba loads from its cache).  Measured on the 2-core development machine
 one *zygote* process that imports the stack once and then forks a fresh kernel for each page:
 
 * the zygote imports modules and builds the package's symbolic derivations (``PREPARE``: the
-  averaged Lagrangians, the generated right-hand sides, the compiled flow module, about 4 s that
+  averaged Lagrangian, the generated right-hand sides, the compiled flow module, about 1.5 s that
   every pendulum page paid again); it creates no IPython shell, no ZMQ context, no thread, no
   figure, and computes no result, so each forked kernel starts in the state of a fresh
   interpreter that has run those imports and derivations (neither has a side effect on results);

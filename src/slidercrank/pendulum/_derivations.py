@@ -13,8 +13,10 @@ from . import _flow, flow, harmonic_balance, symbolic
 
 __all__: list[str] = []
 
-#: the (gravity_sign, quartic_gravity) variants of the averaged Lagrangian the solvers use
-VARIANTS = ((1, True), (1, False), (-1, True), (-1, False))
+#: the (gravity_sign, quartic_gravity) variants of the averaged Lagrangian built here: the model's
+#: own, which every pendulum computation uses (the other three serve one comparison only and are
+#: derived where it asks for them)
+VARIANTS = ((1, True),)
 
 
 def prepare() -> None:
