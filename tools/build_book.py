@@ -238,8 +238,9 @@ def _forked(func, args, echo) -> int:
     r, w = os.pipe()
     pid = os.fork()
     if pid == 0:                     # the child: Sphinx
-        code = 1
-        try:
+        import kernel_zygote
+
+        def run():
             os.close(r)
             os.dup2(w, 1)
             os.dup2(w, 2)
@@ -247,14 +248,8 @@ def _forked(func, args, echo) -> int:
             sys.stdout = io.TextIOWrapper(io.FileIO(1, "w", closefd=False), line_buffering=True)
             sys.stderr = sys.stdout
             func(*args)
-            code = 0
-        except SystemExit as e:
-            code = e.code if isinstance(e.code, int) else (0 if e.code is None else 1)
-        except BaseException:
-            traceback.print_exc()
-        finally:
-            sys.stdout.flush()
-            os._exit(code)
+
+        kernel_zygote.exit_with(run)
     os.close(w)
     with os.fdopen(r, "r", errors="replace") as pipe:
         for line in pipe:

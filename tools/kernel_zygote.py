@@ -106,30 +106,40 @@ def _preload() -> list[str]:
     return failed
 
 
-def _child(req: dict) -> None:
-    """Become the kernel (never returns)."""
+def exit_with(func, *args) -> None:
+    """End a forked child with the outcome of ``func(*args)``: status 0, a SystemExit's code, or
+    1 after printing the exception (never returns: ``os._exit`` runs no parent's clean-up)."""
     code = 1
     try:
-        os.setsid()
-        null = os.open(os.devnull, os.O_RDWR)
-        os.dup2(null, 0)
-        os.dup2(2, 1)                # the zygote's stdout is its control pipe
-        os.chdir(req["cwd"])
-        os.environ.clear()
-        os.environ.update(req["env"])
-        os.environ["JPY_PARENT_PID"] = str(os.getppid())   # exit with the zygote, as with a launcher
-        sys.argv = [req["argv"][2], *req["argv"][3:]]
-        signal.signal(signal.SIGINT, signal.default_int_handler)
-        signal.signal(signal.SIGTERM, signal.SIG_DFL)
-        signal.signal(signal.SIGCHLD, signal.SIG_DFL)
-        runpy.run_module("ipykernel_launcher", run_name="__main__", alter_sys=True)
+        func(*args)
         code = 0
     except SystemExit as e:
         code = e.code if isinstance(e.code, int) else (0 if e.code is None else 1)
     except BaseException:
         traceback.print_exc()
     finally:
+        for stream in (sys.stdout, sys.stderr):
+            try:
+                stream.flush()
+            except Exception:
+                pass
         os._exit(code)
+
+
+def _become_kernel(req: dict) -> None:
+    os.setsid()
+    null = os.open(os.devnull, os.O_RDWR)
+    os.dup2(null, 0)
+    os.dup2(2, 1)                # the zygote's stdout is its control pipe
+    os.chdir(req["cwd"])
+    os.environ.clear()
+    os.environ.update(req["env"])
+    os.environ["JPY_PARENT_PID"] = str(os.getppid())   # exit with the zygote, as with a launcher
+    sys.argv = [req["argv"][2], *req["argv"][3:]]
+    signal.signal(signal.SIGINT, signal.default_int_handler)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    signal.signal(signal.SIGCHLD, signal.SIG_DFL)
+    runpy.run_module("ipykernel_launcher", run_name="__main__", alter_sys=True)
 
 
 def serve(sock_path: str) -> None:
@@ -174,7 +184,7 @@ def serve(sock_path: str) -> None:
                 if pid == 0:
                     srv.close()
                     conn.close()
-                    _child(req)
+                    exit_with(_become_kernel, req)
                 children.add(pid)
                 reply = {"pid": pid}
             elif req["op"] == "poll":

@@ -199,8 +199,8 @@ def _second_order_blocked(A, t0, t1, steps, graded, batch, Phi, m):
     return Phi
 
 
-def _points(t0, t1, j, steps, graded):
-    """The two Gauss points of step ``j`` and its length."""
+def _nodes(t0, t1, j, steps, graded):
+    """The two Gauss points of step ``j`` (an integer or an array of them) and its length."""
     if graded:
         ts = t0 + (t1 - t0) * _grade(j / steps)
         h = (t1 - t0) * (_grade((j + 1) / steps) - _grade(j / steps))
@@ -208,6 +208,12 @@ def _points(t0, t1, j, steps, graded):
     else:
         h = (t1 - t0) / steps
         ta, tb = t0 + h * (j + 0.5 - GAUSS), t0 + h * (j + 0.5 + GAUSS)
+    return ta, tb, h
+
+
+def _points(t0, t1, j, steps, graded):
+    """The two Gauss points of step ``j`` and its length."""
+    ta, tb, h = _nodes(t0, t1, j, steps, graded)
     if np.ndim(h) == 0:
         h, ta, tb = float(h), float(ta), float(tb)
     return ta, tb, h
@@ -227,15 +233,8 @@ def _points_block(t0, t1, js, steps, graded):
         pts = [_points(t0, t1, j, steps, graded) for j in js]
         return [p[0] for p in pts], [p[1] for p in pts], [p[2] for p in pts]
     j = np.arange(js.start, js.stop)
-    if graded:
-        ts = t0 + (t1 - t0) * _grade(j / steps)
-        h = (t1 - t0) * (_grade((j + 1) / steps) - _grade(j / steps))
-        ta, tb = ts + h * (0.5 - GAUSS), ts + h * (0.5 + GAUSS)
-    else:
-        h = (t1 - t0) / steps
-        ta, tb = t0 + h * (j + 0.5 - GAUSS), t0 + h * (j + 0.5 + GAUSS)
-        h = np.full(j.shape, h)
-    return ta.tolist(), tb.tolist(), h.tolist()
+    ta, tb, h = _nodes(t0, t1, j, steps, graded)
+    return ta.tolist(), tb.tolist(), np.broadcast_to(h, j.shape).tolist()
 
 
 def _magnus2(A, t0, t1, steps, graded, batch):
