@@ -210,19 +210,15 @@ SPHINX_MODULES = (
 
 def _import_for_sphinx() -> None:
     import importlib
-    import pkgutil
+
+    from slidercrank._modules import import_all
 
     for name in SPHINX_MODULES:
         try:
             importlib.import_module(name)
         except ImportError:
             pass
-    try:                             # autodoc's imports (presentation._sphinx does it otherwise)
-        import slidercrank
-    except ImportError:
-        return
-    for mod in pkgutil.walk_packages(slidercrank.__path__, "slidercrank."):
-        importlib.import_module(mod.name)
+    import_all()                     # autodoc's imports (presentation._sphinx does it otherwise)
 
 
 def _forked(func, args, echo) -> int:
@@ -323,21 +319,19 @@ def main(argv: list[str]) -> int:
             cache = get_cache(str(CACHE))
             _import_for_sphinx()
             _collect(futures, cache, times, cpus, failed, t0)
-        preload = zygote.wait_ready() if zygote else {}
-        record = BUILD / "notebook_times.json"
+            zcpu = zygote.wait_ready().get("cpu_s", 0.0) if zygote else 0.0
+            record = BUILD / "notebook_times.json"
 
-        def write_record():
-            record.write_text(json.dumps({"wall_s": time.perf_counter() - t0, "jobs": jobs,
-                                          "pages": times, "cpu_s": cpus,
-                                          "zygote_cpu_s": preload.get("cpu_s", 0.0)}, indent=1))
+            def write_record():
+                record.write_text(json.dumps({"wall_s": time.perf_counter() - t0, "jobs": jobs,
+                                              "pages": times, "cpu_s": cpus, "zygote_cpu_s": zcpu},
+                                             indent=1))
 
-        # the pages that report on the others run once the others are done
-        if last and not failed:
-            write_record()
-            with ProcessPoolExecutor(max_workers=1) as pool:
-                futures = [pool.submit(execute, str(p), timeout, zygote.sock if zygote else None)
-                           for p in last]
-                _collect(futures, cache, times, cpus, failed, t0)
+            # the pages that report on the others run once the others are done
+            if last and not failed:
+                write_record()
+                _collect([pool.submit(execute, str(p), timeout, zygote.sock if zygote else None)
+                          for p in last], cache, times, cpus, failed, t0)
     finally:
         if zygote:
             zygote.stop()
@@ -347,7 +341,6 @@ def main(argv: list[str]) -> int:
     if failed:
         print(f"build_book: {len(failed)} notebook(s) failed; the book is not built")
         return 1
-    zcpu = preload.get("cpu_s", 0.0)
     print(f"build_book: notebooks {sum(times.values()):.1f} s of kernel time"
           f" ({sum(cpus.values()):.1f} s CPU"
           + (f", plus {zcpu:.1f} s for the zygote's imports" if zygote else "")

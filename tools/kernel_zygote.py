@@ -78,7 +78,6 @@ def enabled() -> bool:
 
 def _preload() -> list[str]:
     import importlib
-    import pkgutil
 
     # the backend ipykernel would choose, so that matplotlib's rcParams read it as in a kernel
     os.environ.setdefault("MPLBACKEND", _INLINE)
@@ -92,11 +91,9 @@ def _preload() -> list[str]:
             importlib.import_module(name)
         except Exception:
             failed.append(name)
-    import slidercrank
+    from slidercrank._modules import import_all
 
-    for mod in pkgutil.walk_packages(slidercrank.__path__, "slidercrank."):
-        if mod.name not in SKIP:
-            importlib.import_module(mod.name)
+    import_all(skip=SKIP)
     for target in PREPARE:
         module, func = target.split(":")
         getattr(importlib.import_module(module), func)()

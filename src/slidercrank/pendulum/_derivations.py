@@ -1,7 +1,8 @@
-"""Every symbolic derivation and generated function the pendulum solvers start from, built at once.
+"""The symbolic derivations and generated functions every pendulum solver starts from, built at once.
 
 Each is a deterministic function of the package's source (the Lagrange equations, the averaged
-Lagrangian of each Ritz variant, the generated right-hand sides and the compiled flow module), is
+Lagrangian of the model's own Ritz variant, the generated right-hand sides and the compiled flow
+module), is
 derived with sympy on first use and kept for the life of the process (``functools.lru_cache``).
 The book build calls :func:`prepare` in the process its kernels are forked from
 (``tools/kernel_zygote.py``), so each derivation is done once per build instead of once per page;

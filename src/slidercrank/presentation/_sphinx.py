@@ -15,10 +15,10 @@
 * Adds ``book/_static/vendor`` (the pinned MathJax that ``mathjax_path`` in ``_config.yml`` points
   at) to ``html_static_path`` when the folder exists, so it is copied into ``_build/html/_static``;
   a throw-away book without it still builds (its pages then have no typeset math).
-* In a parallel build, imports the package's modules and myst-nb's execution cache in the main
-  process before the pages are read: Sphinx forks its readers from it, so autodoc's imports (about
-  2 s, most of the API pages' reading time) and the cache's (2 s) are paid once instead of once
-  per reader.
+* In a parallel build, imports the package's modules in the main process before the pages are
+  read: Sphinx forks its readers from it, so autodoc's imports (about 2 s, most of the API pages'
+  reading time) are paid once instead of once per reader (myst-nb's execution cache is imported
+  there already, when it opens the cache).
 * Balances the parallel read and write: Sphinx cuts the sorted page names into equal-length
   chunks, which put every heavy API page (the autodoc of dozens of modules) into the first
   chunk, read by one process while the other idles.  The chunks are instead filled heaviest page
@@ -89,19 +89,10 @@ def _declare_parallel_safe(app):
 
 
 def _preload(app):
-    if app.parallel <= 1:
-        return
-    import importlib
-    import pkgutil
+    if app.parallel > 1:
+        from .._modules import import_all
 
-    import slidercrank
-
-    for mod in pkgutil.walk_packages(slidercrank.__path__, "slidercrank."):
-        importlib.import_module(mod.name)
-    try:
-        import jupyter_cache.cache.main  # noqa: F401  (what myst-nb's cache mode reads with)
-    except ImportError:
-        pass
+        import_all()
 
 
 _AUTOMODULE = re.compile(r"^\s*\.\. automodule:: (\S+)", re.M)
