@@ -237,8 +237,8 @@ def _magnus2_cases():
 @pytest.mark.parametrize("block", [core._BLOCK_POINTS, 64])
 def test_step_vectorised_magnus2_is_bitwise_the_stepwise_product(block, monkeypatch):
     """The 2 x 2 Magnus product formed a block of steps at a time (and the large-batch path with
-    its trimmed exponential) gives the same bits as the one-step-at-a-time reference with
-    ``expm2``: the same floating-point operations in the same order."""
+    its exponential) gives the same bits as the one-step-at-a-time reference: the same
+    floating-point operations in the same order."""
     monkeypatch.setattr(core, "_BLOCK_POINTS", block)
     for A, t0, t1, steps, graded, shape in _magnus2_cases():
         t0, t1 = np.asarray(t0, float), np.asarray(t1, float)
@@ -246,6 +246,20 @@ def test_step_vectorised_magnus2_is_bitwise_the_stepwise_product(block, monkeypa
         new = core._magnus2(A, t0, t1, steps, graded, shape)
         assert new.shape == ref.shape
         assert np.array_equal(new, ref), (shape, steps, graded, float(np.max(np.abs(new - ref))))
+
+
+def _reference_expm2(o00, o01, o10, o11):
+    """``expm2`` as first written: both branches evaluated everywhere, ``e^tau`` always."""
+    tau = 0.5 * (o00 + o11)
+    m00 = o00 - tau
+    d2 = m00 * m00 + o01 * o10
+    x = np.sqrt(np.abs(d2))
+    pos = d2 > 0
+    ch = np.where(pos, np.cosh(x), np.cos(x))
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        sh = np.where(x < 1e-8, 1.0 + d2 / 6.0, np.where(pos, np.sinh(x), np.sin(x)) / x)
+    e = np.exp(tau)
+    return e * (ch + sh * m00), e * sh * o01, e * sh * o10, e * (ch - sh * m00)
 
 
 def test_trimmed_expm2_is_bitwise_expm2():
@@ -256,7 +270,7 @@ def test_trimmed_expm2_is_bitwise_expm2():
         o01 = rng.uniform(0.1, 1.0, 500) * scale
         o10 = (sign * rng.uniform(0.1, 4.0, 500) if sign else rng.normal(size=500) * 3) * scale
         for o11 in (-o00, rng.normal(size=500)):  # traceless (tau = 0) and not
-            for a, b in zip(core._expm2(o00, o01, o10, o11), core.expm2(o00, o01, o10, o11)):
+            for a, b in zip(core.expm2(o00, o01, o10, o11), _reference_expm2(o00, o01, o10, o11)):
                 assert np.array_equal(a, b)
 
 
@@ -334,11 +348,12 @@ def test_vector_t_coefficients_give_bitwise_the_pointwise_calls():
 
 
 def test_trimmed_expm2_signals_overflow_like_expm2():
-    """A huge stiffness overflows the cosh of expm2 even where the cos is used; the trimmed
-    exponential raises the same FloatingPointError under ``over="raise"``."""
+    """A huge stiffness overflows the cosh of the reference form even where the cos is used;
+    expm2, which skips the unused branch, raises the same FloatingPointError under
+    ``over="raise"``."""
     x = np.full(3, 1e4)
     args = (np.zeros(3), x, -x, np.zeros(3))           # d2 = -1e8 < 0: the cos branch
-    for f in (core.expm2, core._expm2):
+    for f in (_reference_expm2, core.expm2):
         with np.errstate(over="raise"):
             with pytest.raises(FloatingPointError):
                 f(*args)

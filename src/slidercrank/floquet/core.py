@@ -50,16 +50,40 @@ _CF1, _CF2 = 0.25 - GAUSS, 0.25 + GAUSS
 # -- exact exponentials ---------------------------------------------------------------------------
 def expm2(o00, o01, o10, o11):
     """Exact exponential of stacked 2 x 2 matrices ``[[o00, o01], [o10, o11]]`` (entries as
-    arrays of one broadcast shape); returns the four entries of ``exp``."""
+    arrays of one broadcast shape); returns the four entries of ``exp``.
+
+    ``exp = e^tau (cosh x I + sinh(x)/x M)`` for ``M`` the traceless part, ``x^2 = -det M``
+    (cos and sin where ``x^2 < 0``, the series of ``sinh(x)/x`` below ``x = 1e-8``).  The
+    hyperbolic (or the trigonometric) functions are skipped when no entry uses them, and
+    ``e^tau`` when every ``tau`` is exactly 0 (a traceless exponent, as for an undamped
+    oscillator: every product with ``e^0 = 1`` is exact); the floating-point signals are those
+    of evaluating both branches everywhere (the cosh of a huge ``x`` overflows even where the
+    cos is used: callers that run under ``overflow_is_error`` report that as a too-large input).
+    """
     tau = 0.5 * (o00 + o11)
     traceless = not tau.any()
     m00 = o00 if traceless else o00 - tau          # x - 0.0 is x, bit for bit
-    d2 = m00 * m00 + o01 * o10          # = -det of the traceless part
+    d2 = m00 * m00 + o01 * o10
     x = np.sqrt(np.abs(d2))
     pos = d2 > 0
-    ch = np.where(pos, np.cosh(x), np.cos(x))
+    if pos.all():
+        ch, sn = np.cosh(x), np.sinh(x)
+        if not np.isfinite(x).all():
+            np.cos(x)       # the unused cos: its invalid-value signal where x is inf
+    elif not pos.any():
+        ch, sn = np.cos(x), np.sin(x)
+        if x.max() > 710.0:
+            np.cosh(x)      # the unused cosh: its overflow, raised where the caller asks
+    else:
+        ch, sn = np.where(pos, np.cosh(x), np.cos(x)), np.where(pos, np.sinh(x), np.sin(x))
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-        sh = np.where(x < 1e-8, 1.0 + d2 / 6.0, np.where(pos, np.sinh(x), np.sin(x)) / x)
+        if x.min() >= 1e-8:                         # no entry takes the series branch
+            sh = sn / x
+        else:
+            sh = np.where(x < 1e-8, 1.0 + d2 / 6.0, sn / x)
+    if traceless:
+        shm = sh * m00
+        return ch + shm, sh * o01, sh * o10, ch - shm
     e = np.exp(tau)
     return e * (ch + sh * m00), e * sh * o01, e * sh * o10, e * (ch - sh * m00)
 
@@ -249,7 +273,7 @@ def _magnus2(A, t0, t1, steps, graded, batch):
     size = int(np.prod(batch, dtype=np.int64)) if batch else 1
     block = min(steps, _BLOCK_POINTS // max(size, 1))
     if block <= 1:                    # a large batch: the per-step arrays are already large
-        return _magnus2_stepwise(A, t0, t1, steps, graded, batch, _expm2)
+        return _magnus2_stepwise(A, t0, t1, steps, graded, batch)
     M = None
     for j0 in range(0, steps, block):
         js = range(j0, min(steps, j0 + block))
@@ -273,7 +297,7 @@ def _magnus2(A, t0, t1, steps, graded, batch):
         o11 = _add(_mul(hh, _add(d, k)), _mul(s, _sub(_add(_mul(g, b), _mul(k, d)), _add(_mul(c, f), _mul(d, k)))))
         full = (len(js),) + tuple(batch)
         o00, o01, o10, o11 = (np.broadcast_to(o, full) for o in (o00, o01, o10, o11))
-        E = np.stack(_expm2(o00, o01, o10, o11), axis=1).reshape((len(js), 2, 2) + tuple(batch))
+        E = np.stack(expm2(o00, o01, o10, o11), axis=1).reshape((len(js), 2, 2) + tuple(batch))
         for i in range(len(js)):
             Ej = E[i]
             if M is None:        # the first step: the product with the identity, as stepwise
@@ -301,44 +325,9 @@ def _stack_steps(values, batch):
     return out.reshape(out.shape[:1] + (1,) * (len(batch) - len(shape)) + shape)
 
 
-def _expm2(o00, o01, o10, o11):
-    """:func:`expm2` with the same floating-point operations and results: the hyperbolic (or the
-    trigonometric) functions are skipped when no entry uses them, and ``exp(tau)`` when every
-    ``tau`` is exactly 0 (a traceless exponent, as for an undamped oscillator: ``exp(0) = 1`` and
-    every product with it is exact).  The floating-point signals are those of :func:`expm2`
-    (its cosh overflows for huge ``x`` even where the cos is used: callers that run under
-    ``overflow_is_error`` report that as a too-large input)."""
-    tau = 0.5 * (o00 + o11)
-    traceless = not tau.any()
-    m00 = o00 if traceless else o00 - tau          # x - 0.0 is x, bit for bit
-    d2 = m00 * m00 + o01 * o10
-    x = np.sqrt(np.abs(d2))
-    pos = d2 > 0
-    if pos.all():
-        ch, sn = np.cosh(x), np.sinh(x)
-        if not np.isfinite(x).all():
-            np.cos(x)       # expm2's unused cos: its invalid-value signal where x is inf
-    elif not pos.any():
-        ch, sn = np.cos(x), np.sin(x)
-        if x.max() > 710.0:
-            np.cosh(x)      # expm2's unused cosh: its overflow, raised where the caller asks
-    else:
-        ch, sn = np.where(pos, np.cosh(x), np.cos(x)), np.where(pos, np.sinh(x), np.sin(x))
-    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-        if x.min() >= 1e-8:                         # no entry takes the series branch
-            sh = sn / x
-        else:
-            sh = np.where(x < 1e-8, 1.0 + d2 / 6.0, sn / x)
-    if traceless:
-        shm = sh * m00
-        return ch + shm, sh * o01, sh * o10, ch - shm
-    e = np.exp(tau)
-    return e * (ch + sh * m00), e * sh * o01, e * sh * o10, e * (ch - sh * m00)
-
-
-def _magnus2_stepwise(A, t0, t1, steps, graded, batch, exp2=expm2):
-    """:func:`_magnus2` one step at a time (the path of large batches; with ``exp2 = expm2``
-    the reference form the tests compare with)."""
+def _magnus2_stepwise(A, t0, t1, steps, graded, batch):
+    """:func:`_magnus2` one step at a time (the path of large batches, and the reference form
+    the tests compare the blocked product with)."""
     m00 = np.ones(batch)
     m01 = np.zeros(batch)
     m10 = np.zeros(batch)
@@ -356,7 +345,7 @@ def _magnus2_stepwise(A, t0, t1, steps, graded, batch, exp2=expm2):
         o11 = _add(_mul(hh, _add(d, k)), _mul(s, _sub(_add(_mul(g, b), _mul(k, d)), _add(_mul(c, f), _mul(d, k)))))
         if not isinstance(o00, np.ndarray) or o00.shape != batch:
             o00, o01, o10, o11 = (np.broadcast_to(o, batch) for o in np.broadcast_arrays(o00, o01, o10, o11))
-        e00, e01, e10, e11 = exp2(o00, o01, o10, o11)
+        e00, e01, e10, e11 = expm2(o00, o01, o10, o11)
         m00, m01, m10, m11 = (e00 * m00 + e01 * m10, e00 * m01 + e01 * m11,
                               e10 * m00 + e11 * m10, e10 * m01 + e11 * m11)
     return _stack2(m00, m01, m10, m11)
