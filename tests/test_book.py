@@ -8,6 +8,7 @@ import re
 import shutil
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -97,6 +98,54 @@ def test_a_raising_cell_fails_a_plain_jupyter_book_build(tiny_builds):
     """The same rule for ``jupyter-book build`` with the project's config (``make chapter``)."""
     rc, log = tiny_builds[(1, "chapter")]
     assert rc != 0, log
+
+
+def pipelined_book(tmp_path: Path, slow_cell: str) -> Path:
+    """A throw-away book of six text pages (Sphinx reads in parallel from six pages on) and two
+    notebooks: ``slow`` starts first and ends last, ``fast`` ends first."""
+    tiny_book(tmp_path, "x = 1")
+    (tmp_path / "book" / "page.md").write_text("# A page\n\nText.\n")
+    text = [f"text{i}" for i in range(5)]
+    for name in text:
+        (tmp_path / "book" / f"{name}.md").write_text(f"# {name}\n\nSome text.\n")
+    for name, cell in (("slow", slow_cell), ("fast", "y = 2")):
+        (tmp_path / "book" / f"{name}.md").write_text(
+            HEADER + f"\n# {name}\n\n```{{code-cell}} ipython3\n{cell}\n```\n")
+    files = ["book/slow", "book/fast", *(f"book/{n}" for n in text)]
+    (tmp_path / "_toc.yml").write_text("format: jb-book\nroot: book/page\nchapters:\n"
+                                       + "".join(f"- file: {f}\n" for f in files))
+    return tmp_path
+
+
+def test_pages_are_read_while_the_notebooks_execute(tmp_path):
+    """The Sphinx phase starts with the kernels and reads each notebook page as its notebook
+    arrives: the page that finishes first is read first, both come from the build's execution,
+    and the text pages are read before either."""
+    book = pipelined_book(tmp_path, "import time\ntime.sleep(8)")
+    proc = subprocess.run([sys.executable, str(ROOT / "tools" / "build_book.py"), "--jobs", "2",
+                           "--root", str(book), *FLAGS[1:]], capture_output=True, text=True,
+                          timeout=600)
+    log = proc.stdout + proc.stderr
+    assert proc.returncode == 0, log[-4000:]
+    plain = re.sub(r"\x1b\[[0-9;]*m", "", log)
+    read = re.findall(r"reading sources\.\.\. \[\s*\d+%\] (\S+)", plain)
+    assert read.index("book/fast") < read.index("book/slow"), read
+    assert all(read.index(d) < read.index("book/fast") for d in read if "text" in d or "page" in d), read
+    assert log.count("Using cached notebook") == 2, log[-4000:]
+
+
+def test_a_notebook_that_fails_while_sphinx_reads_stops_the_build(tmp_path):
+    """A notebook that raises after the Sphinx phase has started: the build exits non-zero with
+    the traceback, and the Sphinx phase is stopped (the build does not hang)."""
+    book = pipelined_book(tmp_path, "import time\ntime.sleep(4)\nraise RuntimeError('late boom')")
+    t = time.perf_counter()
+    proc = subprocess.run([sys.executable, str(ROOT / "tools" / "build_book.py"), "--jobs", "2",
+                           "--root", str(book), *FLAGS[1:]], capture_output=True, text=True,
+                          timeout=600)
+    log = proc.stdout + proc.stderr
+    assert proc.returncode != 0 and "late boom" in log, log[-4000:]
+    assert not (book / "_build" / "html" / "book" / "fast.html").exists()
+    assert time.perf_counter() - t < 120
 
 
 def test_config_makes_the_build_a_real_test():

@@ -104,3 +104,54 @@ def test_balanced_chunks_spread_heavy_pages():
     assert max(loads) < max(sum(weights[d] for d in c) for c in naive)
     assert balanced_chunks(weights, 3) == chunks                     # deterministic
     assert balanced_chunks({"a": 1}, 4) == [["a"]]                   # no empty chunks
+
+
+def _awaiting(tmp_path, pid=None):
+    import json
+    import os
+
+    from slidercrank.presentation._sphinx import PagesReady
+
+    (tmp_path / "awaited.json").write_text(json.dumps({"pages": ["book/a", "book/b"],
+                                                       "pid": pid or os.getpid()}))
+    return PagesReady(tmp_path)
+
+
+def test_a_page_is_read_once_its_notebook_is_cached(tmp_path):
+    """The Sphinx phase waits for the build's record of a page: it returns once the page is
+    marked done (not before), and stops with the page's name if its notebook failed."""
+    import threading
+
+    ready = _awaiting(tmp_path)
+    (tmp_path / "book").mkdir()
+    assert ready.state("book/a") is None
+    timer = threading.Timer(0.3, (tmp_path / "book" / "a.done").touch)
+    timer.start()
+    t = time.perf_counter()
+    ready.wait("book/a")
+    assert time.perf_counter() - t >= 0.25 and ready.state("book/a") == "done"
+    (tmp_path / "book" / "b.failed").touch()
+    with pytest.raises(RuntimeError, match="book/b: its notebook raised"):
+        ready.wait("book/b")
+
+
+def test_a_reader_does_not_wait_for_a_build_that_ended(tmp_path):
+    """A page whose build process has gone is never going to arrive: waiting for it raises."""
+    import subprocess
+    import sys
+
+    gone = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"],
+                          capture_output=True, text=True).stdout.strip()
+    ready = _awaiting(tmp_path, pid=int(gone))
+    with pytest.raises(RuntimeError, match=f"build process {gone} ended"):
+        ready.wait("book/a")
+
+
+def test_the_record_of_pages_must_exist(tmp_path):
+    from slidercrank.presentation._sphinx import PagesReady
+
+    with pytest.raises(ValueError, match="no readable awaited.json"):
+        PagesReady(tmp_path)
+    (tmp_path / "awaited.json").write_text('{"pages": ["book/a"]}')
+    with pytest.raises(ValueError, match="no readable awaited.json"):
+        PagesReady(tmp_path)

@@ -1,4 +1,4 @@
-"""Build the whole book from scratch on every core: run the notebooks in parallel, then Sphinx.
+"""Build the whole book from scratch on every core: the notebooks in parallel, Sphinx beside them.
 
 Usage: python tools/build_book.py [--jobs N] [--root DIR] [jupyter-book flags, default -W -n --keep-going]
 
@@ -6,23 +6,27 @@ Usage: python tools/build_book.py [--jobs N] [--root DIR] [jupyter-book flags, d
 the default is this repository.
 
 Jupyter Book executes the notebooks one after another while Sphinx reads them, so a clean build
-uses one core.  This script (``make book``) does the same work in two steps:
+uses one core.  This script (``make book``) runs the same work as two concurrent parts:
 
 1. every page of the table of contents that has code cells is executed from scratch, ``--jobs``
    kernels at a time (default: the number of cores), longest page first (list scheduling, the
    order of :data:`ORDER`), each kernel in ``book/`` with the book build's environment, exactly as
    myst-nb runs it; each executed notebook and its measured wall time (kernel start included) go
-   into a fresh jupyter-cache in ``_build/.jupyter_cache``;
-2. ``jupyter-book build`` runs with the project's ``_config.yml`` except ``execute_notebooks:
-   cache`` pointing at that cache (a generated copy in ``_build/_config_book.yml``), so Sphinx
-   takes each page's outputs from step 1 and the *Build times* page shows the times measured
-   there.
+   into a fresh jupyter-cache in ``_build/.jupyter_cache``, and the page is then marked done in
+   ``_build/.pages`` (:data:`READY`);
+2. ``jupyter-book build`` starts at the same time, in a forked child, with the project's
+   ``_config.yml`` except ``execute_notebooks: cache`` pointing at that cache (a generated copy in
+   ``_build/_config_book.yml``) and ``--jobs`` Sphinx processes.  It reads the pages without code
+   while the first kernels run, and each notebook page once it is marked done (the book's Sphinx
+   extension, ``slidercrank.presentation._sphinx``, waits for it), so Sphinx takes each page's
+   outputs from part 1 and the *Build times* page shows the times measured there.  Its output goes
+   to ``_build/sphinx.log`` and is shown once the notebooks are done.
 
-A cell that raises stops step 1 with the traceback and a non-zero exit (nothing is built); the
-kernel rules of the venv (RuntimeWarning is an error, glue refuses NaN: ``slidercrank._kernel``)
-hold because the kernels are the venv's.  A page whose cached notebook Sphinx could not match
-would be executed again by Sphinx (correct, but serial): the script checks afterwards that every
-page came from step 1 and fails otherwise.
+A cell that raises stops the build with the traceback and a non-zero exit (the Sphinx part is
+stopped, nothing is built); the kernel rules of the venv (RuntimeWarning is an error, glue refuses
+NaN: ``slidercrank._kernel``) hold because the kernels are the venv's.  A page whose cached
+notebook Sphinx could not match would be executed again by Sphinx (correct, but serial): the
+script checks afterwards that every page came from part 1 and fails otherwise.
 """
 from __future__ import annotations
 
@@ -42,15 +46,20 @@ BLAS_THREADS = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
 BUILD = ROOT / "_build"
 CACHE = BUILD / ".jupyter_cache"
 CONFIG = BUILD / "_config_book.yml"
+#: the record of executed pages that the Sphinx part reads (presentation._env.PAGES_READY_ENV)
+READY = BUILD / ".pages"
+SPHINX_LOG = BUILD / "sphinx.log"
 
 
 def set_root(root: Path) -> None:
     """Build the book in ``root`` (its ``_toc.yml``, ``_config.yml``, ``_build/``)."""
-    global ROOT, BUILD, CACHE, CONFIG
+    global ROOT, BUILD, CACHE, CONFIG, READY, SPHINX_LOG
     ROOT = Path(root).resolve()
     BUILD = ROOT / "_build"
     CACHE = BUILD / ".jupyter_cache"
     CONFIG = BUILD / "_config_book.yml"
+    READY = BUILD / ".pages"
+    SPHINX_LOG = BUILD / "sphinx.log"
 
 #: Pages in the order they are started: longest first (execution times of a clean build on the
 #: 2-core development machine), the pages that only gather shared results last; a page not
@@ -151,6 +160,13 @@ def execute(path: str, timeout: int, zygote: str | None = None
     return path, secs, cpu, nbformat.writes(nb), None
 
 
+def _mark(path: Path, state: str) -> None:
+    """Record for the Sphinx phase that the page ``path`` is cached ("done") or "failed"."""
+    marker = READY / f"{docname(path)}.{state}"
+    marker.parent.mkdir(parents=True, exist_ok=True)
+    marker.touch()
+
+
 def _collect(futures, cache, times, cpus, failed, t0) -> None:
     """Store each executed page in the cache as it finishes (its time, its CPU)."""
     import nbformat
@@ -165,6 +181,7 @@ def _collect(futures, cache, times, cpus, failed, t0) -> None:
         rel = Path(path).relative_to(ROOT).as_posix()
         if err is not None:
             failed.append((rel, err))
+            _mark(Path(path), "failed")
             print(f"  FAILED {rel} after {secs:.1f} s", flush=True)
             continue
         times[rel] = secs
@@ -172,6 +189,7 @@ def _collect(futures, cache, times, cpus, failed, t0) -> None:
         nb = nbformat.reads(text, as_version=4)
         cache.cache_notebook_bundle(CacheBundleIn(nb, path, data={"execution_seconds": secs}),
                                     check_validity=False, overwrite=True)
+        _mark(Path(path), "done")
         print(f"  {secs:6.1f} s  {rel}  (kernel CPU {cpu:.1f} s; at {time.perf_counter() - t0:.0f} s)",
               flush=True)
 
@@ -197,33 +215,10 @@ def jupyter_book(jobs: int, args: list[str]) -> None:
     jb_main()
 
 
-#: what the Sphinx phase imports (jupyter-book, Sphinx and the extensions the book loads), imported
-#: by this process while the kernels run so that the forked Sphinx starts without them
-SPHINX_MODULES = (
-    "nbformat", "jupyter_cache.cache.main", "jupyter_book.cli.main", "jupyter_book.sphinx",
-    "sphinx.application", "sphinx.ext.autodoc", "sphinx.ext.napoleon", "myst_nb.sphinx_ext",
-    "sphinx_book_theme", "pydata_sphinx_theme", "sphinxcontrib.bibtex", "sphinx_design",
-    "sphinx_togglebutton", "sphinx_copybutton", "sphinx_external_toc", "sphinx_multitoc_numbering",
-    "sphinx_jupyterbook_latex", "sphinx_thebe", "sphinx_comments",
-)
-
-
-def _import_for_sphinx() -> None:
-    import importlib
-
-    from slidercrank._modules import import_all
-
-    for name in SPHINX_MODULES:
-        try:
-            importlib.import_module(name)
-        except ImportError:
-            pass
-    import_all()                     # autodoc's imports (presentation._sphinx does it otherwise)
-
-
-def _forked(func, args, echo) -> int:
-    """Run ``func(*args)`` in a forked child whose stdout and stderr lines go to ``echo``; the
-    child's exit status (a SystemExit code, 1 on an exception)."""
+def _fork(func, args, log: Path) -> int:
+    """Start ``func(*args)`` in a forked child, in a process group of its own, whose stdout and
+    stderr go to the file ``log``; return its process id (its exit status: a SystemExit code, 1
+    on an exception)."""
     import io
     import threading
 
@@ -231,26 +226,59 @@ def _forked(func, args, echo) -> int:
         raise RuntimeError("build_book: a thread is running; the Sphinx phase cannot be forked")
     sys.stdout.flush()
     sys.stderr.flush()
-    r, w = os.pipe()
+    out = os.open(log, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644)
     pid = os.fork()
     if pid == 0:                     # the child: Sphinx
         import kernel_zygote
 
         def run():
-            os.close(r)
-            os.dup2(w, 1)
-            os.dup2(w, 2)
-            os.close(w)
+            os.setpgid(0, 0)
+            os.dup2(out, 1)
+            os.dup2(out, 2)
+            os.close(out)
             sys.stdout = io.TextIOWrapper(io.FileIO(1, "w", closefd=False), line_buffering=True)
             sys.stderr = sys.stdout
             func(*args)
 
         kernel_zygote.exit_with(run)
-    os.close(w)
-    with os.fdopen(r, "r", errors="replace") as pipe:
-        for line in pipe:
-            echo(line)
-    return os.waitstatus_to_exitcode(os.waitpid(pid, 0)[1])
+    os.close(out)
+    return pid
+
+
+def _follow(pid: int, log: Path, echo) -> int:
+    """Pass each line of ``log`` to ``echo`` as the child ``pid`` writes it; its exit code."""
+    with open(log, errors="replace") as f:
+        status = None
+        while True:
+            line = f.readline()
+            if line.endswith("\n") or (line and status is not None):
+                echo(line)
+                continue
+            if status is not None:
+                return os.waitstatus_to_exitcode(status)
+            if line:                 # a partial line: the rest is still being written
+                f.seek(f.tell() - len(line.encode()))
+            done, st = os.waitpid(pid, os.WNOHANG)
+            if done:
+                status = st
+            else:
+                time.sleep(0.05)
+
+
+def _stop(pid: int) -> None:
+    """End the forked Sphinx phase and its readers (its process group)."""
+    import signal
+
+    try:
+        os.killpg(pid, signal.SIGTERM)
+    except ProcessLookupError:
+        pass
+    os.waitpid(pid, 0)
+
+
+def docname(path: Path) -> str:
+    """Sphinx's name of the page ``path``."""
+    return path.relative_to(ROOT).with_suffix("").as_posix()
 
 
 def main(argv: list[str]) -> int:
@@ -281,7 +309,7 @@ def main(argv: list[str]) -> int:
     timeout = int(cfg.get("execute", {}).get("timeout", 600))
 
     # the kernels inherit this: presentation.glue.in_book_build() (as under presentation._sphinx)
-    from slidercrank.presentation._env import BOOK_BUILD_ENV
+    from slidercrank.presentation._env import BOOK_BUILD_ENV, PAGES_READY_ENV
     os.environ[BOOK_BUILD_ENV] = "1"
     # ``jobs`` kernels already share the cores: BLAS threads of their own would only oversubscribe
     # them (measured: the stability page 22.4 -> 17.1 s CPU with one thread), and one thread per
@@ -290,19 +318,39 @@ def main(argv: list[str]) -> int:
         os.environ.setdefault(var, "1")
 
     pages = notebooks()
-    last = [p for p in pages if p.relative_to(ROOT).with_suffix("").as_posix() in LAST]
+    last = [p for p in pages if docname(p) in LAST]
     pages = [p for p in pages if p not in last]
     t0 = time.perf_counter()
-    # kernels forked from one process that imported the libraries once (tools/kernel_zygote.py);
-    # while it imports, this process imports what its workers and the Sphinx phase need
+    # kernels forked from one process that imported the libraries once (tools/kernel_zygote.py)
     import kernel_zygote
 
+    kernel_zygote.skip_unused()          # before nbformat is imported here (and in the Sphinx phase)
     zygote = None
     if kernel_zygote.enabled() and len(pages) > 1:
         zygote = kernel_zygote.Zygote()
         zygote.start()
     import nbclient  # noqa: F401  (the workers fork from here: one import for both)
     import nbformat  # noqa: F401
+    from jupyter_cache import get_cache
+
+    cache = get_cache(str(CACHE))
+    cache.list_cache_records()       # creates the database before the Sphinx phase opens it
+    cache.db.dispose()               # no database connection crosses the fork
+
+    # the Sphinx phase starts now, in a child that imports jupyter-book, Sphinx and the package
+    # while the zygote imports; it reads each page once the page's notebook is cached, which this
+    # process records in READY (presentation._sphinx)
+    write_config()
+    READY.mkdir()
+    (READY / "awaited.json").write_text(json.dumps({"pages": [docname(p) for p in pages + last],
+                                                    "pid": os.getpid()}))
+    args = ["build", str(ROOT), "--all", "--config", str(CONFIG), *flags]
+    print(f"build_book: jupyter-book {' '.join(args)}  (Sphinx on {jobs} processes, from now on;"
+          f" its output follows the notebooks')", flush=True)
+    os.environ[PAGES_READY_ENV] = str(READY)
+    c1 = os.times()
+    sphinx = _fork(jupyter_book, (jobs, args), SPHINX_LOG)
+    del os.environ[PAGES_READY_ENV]
 
     times: dict[str, float] = {}
     cpus: dict[str, float] = {}
@@ -313,11 +361,6 @@ def main(argv: list[str]) -> int:
         with ProcessPoolExecutor(max_workers=jobs) as pool:
             futures = [pool.submit(execute, str(p), timeout, zygote.sock if zygote else None)
                        for p in pages]
-            # imported while the first kernels run (2 s): the workers do not need it
-            from jupyter_cache import get_cache
-
-            cache = get_cache(str(CACHE))
-            _import_for_sphinx()
             _collect(futures, cache, times, cpus, failed, t0)
             zcpu = zygote.wait_ready().get("cpu_s", 0.0) if zygote else 0.0
             record = BUILD / "notebook_times.json"
@@ -332,6 +375,9 @@ def main(argv: list[str]) -> int:
                 write_record()
                 _collect([pool.submit(execute, str(p), timeout, zygote.sock if zygote else None)
                           for p in last], cache, times, cpus, failed, t0)
+    except BaseException:
+        _stop(sphinx)
+        raise
     finally:
         if zygote:
             zygote.stop()
@@ -339,6 +385,7 @@ def main(argv: list[str]) -> int:
     for rel, err in failed:
         print(f"\n--- {rel} raised ---\n{err}")
     if failed:
+        _stop(sphinx)
         print(f"build_book: {len(failed)} notebook(s) failed; the book is not built")
         return 1
     print(f"build_book: notebooks {sum(times.values()):.1f} s of kernel time"
@@ -348,15 +395,6 @@ def main(argv: list[str]) -> int:
     write_record()
     pages += last
 
-    write_config()
-    # jupyter-book's command line has no -j: run it with its build_sphinx given jobs=N, so Sphinx
-    # reads and writes the pages on every core too; in a child forked from this process, which
-    # imported jupyter-book, Sphinx's extensions and the package while the kernels ran
-    args = ["build", str(ROOT), "--all", "--config", str(CONFIG), *flags]
-    print("jupyter-book " + " ".join(args) + f"  (Sphinx on {jobs} processes)", flush=True)
-    t1 = time.perf_counter()
-    c1 = os.times()
-    cache.db.dispose()               # no database connection crosses the fork
     hits = 0
 
     def echo(line: str) -> None:
@@ -364,11 +402,13 @@ def main(argv: list[str]) -> int:
         sys.stdout.write(line)
         hits += "Using cached notebook" in line
 
-    rc = _forked(jupyter_book, (jobs, args), echo)
+    rc = _follow(sphinx, SPHINX_LOG, echo)
+    sys.stdout.flush()
     c2 = os.times()
     sphinx_cpu = (c2.children_user - c1.children_user) + (c2.children_system - c1.children_system)
-    print(f"build_book: Sphinx {time.perf_counter() - t1:.1f} s ({sphinx_cpu:.1f} s CPU);"
-          f" total {time.perf_counter() - t0:.1f} s", flush=True)
+    print(f"build_book: Sphinx {time.perf_counter() - t0:.1f} s from the start"
+          f" ({time.perf_counter() - t0 - wall:.1f} s after the last notebook; {sphinx_cpu:.1f} s"
+          " CPU of Sphinx and the kernels' workers)", flush=True)
     if rc != 0:
         return rc
     # every page must have come from step 1: a miss means Sphinx executed it again, serially

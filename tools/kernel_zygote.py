@@ -24,7 +24,8 @@ behind the ones IPython adds when the kernel starts instead of in front of them 
 IPython filter that concerns a RuntimeWarning ignores one message of the trio library, which the
 book does not use); numpy's legacy global random state and Python's hash seed are the zygote's
 (neither the package nor the chapters draw random numbers; Python's own ``random`` reseeds
-itself in a forked child).
+itself in a forked child); the :data:`UNUSED` modules are
+absent (nothing a page computes uses them).
 
 The two builds of ``make test`` compare every page's text (``tools/glued_values.py``), and
 ``tests/test_kernel_zygote.py`` checks that a notebook gives the same outputs in a forked and in an
@@ -66,8 +67,21 @@ PRELOAD = (
 PREPARE = ("slidercrank.pendulum._derivations:prepare",)
 #: the package's modules that only the documentation build uses
 SKIP = ("slidercrank.presentation._sphinx",)
+#: optional modules that a dependency imports only to offer a feature the build never uses, and
+#: that cost more to import than the rest of the stack: jsonschema imports ``rfc3987_syntax`` for
+#: its "iri" format checks and that module compiles 38 grammars at import (1.3-3.6 s of CPU in
+#: every process that imports nbformat); nbformat, nbclient, jupyter-cache and myst-nb validate
+#: notebooks without format checks, and jsonschema imports it under ``suppress(ImportError)``
+UNUSED = ("rfc3987_syntax",)
 ENV_SWITCH = "SLIDERCRANK_FORK_KERNELS"
 _INLINE = "module://matplotlib_inline.backend_inline"
+
+
+def skip_unused() -> None:
+    """Mark the :data:`UNUSED` modules as absent in this process (before anything imports them);
+    a book-build process only: its forked kernels then do not import them either."""
+    for name in UNUSED:
+        sys.modules.setdefault(name, None)
 
 
 def enabled() -> bool:
@@ -81,6 +95,7 @@ def _preload() -> list[str]:
 
     # the backend ipykernel would choose, so that matplotlib's rcParams read it as in a kernel
     os.environ.setdefault("MPLBACKEND", _INLINE)
+    skip_unused()
     failed = []
     # first, as the kernel configuration's exec_lines run it before any chapter import: the
     # warning filters that modules add when imported then stand in front of its "error" filter,

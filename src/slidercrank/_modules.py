@@ -1,5 +1,6 @@
 """Import every module of the package: for processes that fork workers which will need them
-(the book build's kernel zygote, its Sphinx phase), so that the imports are paid once."""
+(the book build's kernel zygote, Sphinx before it forks its readers), so that the imports are
+paid once."""
 from __future__ import annotations
 
 import importlib

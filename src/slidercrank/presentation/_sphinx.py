@@ -25,15 +25,26 @@
   first into the lightest chunk (weight: the page's source, plus the source of each module it
   documents), and handed out heaviest chunk first.  Which process reads a page changes nothing
   in what it produces.
+* Reads the pages while the build still executes notebooks.  ``tools/build_book.py`` starts the
+  Sphinx phase together with the kernels and records in a folder (:data:`PAGES_READY_ENV`) which
+  pages' notebooks are in the execution cache.  A page waiting for its notebook is not read
+  before the notebook is there (``source-read`` waits for it, and stops the build if the notebook
+  failed or the build process is gone), and the parallel read hands out the other pages first,
+  then each awaited page as its notebook arrives, so no reader sits waiting while a finished page
+  could be read.  What is read is the same notebook the sequential build would read: the cache
+  entry the build wrote.
 """
 from __future__ import annotations
 
 import importlib.util
+import json
 import os
+import pickle
 import re
+import time
 from pathlib import Path
 
-from ._env import BOOK_BUILD_ENV
+from ._env import BOOK_BUILD_ENV, PAGES_READY_ENV
 
 __all__: list[str] = []
 
@@ -143,11 +154,142 @@ def _balance_chunks(app):
     builders.make_chunks = make_chunks
 
 
+#: seconds between two looks at the build's record of executed pages
+POLL_S = 0.05
+
+
+class PagesReady:
+    """The build's record of which pages' notebooks have been executed into the cache.
+
+    ``folder`` holds ``awaited.json`` (``{"pages": [docname, ...], "pid": build process id}``,
+    written before the Sphinx phase starts) and, as each notebook is cached, ``<docname>.done``
+    (or ``<docname>.failed``)."""
+
+    def __init__(self, folder):
+        self.folder = Path(folder)
+        try:
+            info = json.loads((self.folder / "awaited.json").read_text())
+            self.pages = [str(p) for p in info["pages"]]
+            self.pid = int(info["pid"])
+        except (OSError, ValueError, KeyError, TypeError) as exc:
+            raise ValueError(f"{PAGES_READY_ENV}={folder}: no readable awaited.json ({exc})") from None
+
+    def state(self, docname: str) -> str | None:
+        """"done", "failed", or None while the page's notebook is still executing."""
+        for state in ("done", "failed"):
+            if (self.folder / f"{docname}.{state}").exists():
+                return state
+        return None
+
+    def check_build(self) -> None:
+        """Raise if the build process that writes the record has ended."""
+        try:
+            os.kill(self.pid, 0)
+        except ProcessLookupError:
+            raise RuntimeError(f"the build process {self.pid} ended before its pages were executed") from None
+        except PermissionError:
+            pass
+
+    def wait(self, docname: str) -> None:
+        """Return once ``docname``'s notebook is in the cache; raise if it failed."""
+        while (state := self.state(docname)) is None:
+            self.check_build()
+            time.sleep(POLL_S)
+        if state == "failed":
+            raise RuntimeError(f"{docname}: its notebook raised in the build (the traceback is in "
+                               "the build's output)")
+
+
+def pages_ready():
+    """The build's :class:`PagesReady`, or None outside a build that executes while Sphinx reads."""
+    folder = os.environ.get(PAGES_READY_ENV)
+    return PagesReady(folder) if folder else None
+
+
+def _wait_for_notebook(app, docname, source):
+    ready = pages_ready()
+    if ready is not None and docname in ready.pages:
+        from sphinx.errors import ExtensionError
+
+        try:
+            ready.wait(docname)
+        except RuntimeError as exc:
+            raise ExtensionError(str(exc)) from None
+
+
+def _read_as_ready(builder, docnames: list[str], nproc: int) -> None:
+    """Sphinx's parallel read (``Builder._read_parallel``), in the order the notebooks arrive:
+    the pages that wait for none first (in balanced chunks, one per process), then each awaited
+    page in its own chunk as soon as its notebook is cached."""
+    from sphinx.locale import __
+    from sphinx.util import logging
+    from sphinx.util.display import display_chunk, status_iterator
+    from sphinx.util.parallel import ParallelTasks
+
+    ready = pages_ready()
+    names = set(docnames)
+    awaited = [d for d in ready.pages if d in names]
+    now = [d for d in docnames if d not in set(awaited)]
+    chunks = balanced_chunks({d: _weight(builder.app, d) for d in now}, nproc) if now else []
+    merged: list[list[str]] = []
+
+    def labels():
+        while True:
+            yield merged[-1]
+
+    total = len(chunks) + len(awaited)
+    progress = status_iterator(labels(), __("reading sources... "), "purple", total,
+                               builder.app.verbosity, stringify_func=display_chunk)
+    for docname in docnames:
+        builder.events.emit("env-purge-doc", builder.env, docname)
+        builder.env.clear_doc(docname)
+
+    def read_process(docs: list[str]) -> bytes:
+        builder.env.app = builder.app
+        for docname in docs:
+            builder.read_doc(docname, _cache=False)
+        return pickle.dumps(builder.env, pickle.HIGHEST_PROTOCOL)
+
+    def merge(docs: list[str], otherenv: bytes) -> None:
+        builder.env.merge_info_from(docs, pickle.loads(otherenv), builder.app)
+        merged.append(docs)
+        next(progress)
+
+    tasks = ParallelTasks(nproc)
+    for chunk in chunks:
+        tasks.add_task(read_process, chunk, merge)
+    pending = list(awaited)
+    while pending:
+        # a failed page is handed out too: its reader stops the build with the reason
+        arrived = [d for d in pending if ready.state(d) is not None]
+        for docname in arrived:
+            pending.remove(docname)
+            tasks.add_task(read_process, [docname], merge)
+        if not arrived:
+            ready.check_build()
+            # merge finished readers and start queued ones while the notebooks execute
+            if not tasks._join_one():
+                time.sleep(POLL_S)
+    tasks.join()
+    logging.getLogger(__name__).info("")
+
+
+def _read_pages_as_ready(app):
+    from sphinx.util.parallel import ParallelTasks
+
+    if pages_ready() is None or app.parallel <= 1 or not hasattr(ParallelTasks, "_join_one"):
+        return      # Sphinx's own read, in which source-read still waits for each notebook
+    builder = app.builder
+    builder._read_parallel = lambda docnames, nproc: _read_as_ready(builder, docnames, nproc)
+
+
 def setup(app):
     os.environ[BOOK_BUILD_ENV] = "1"
     app.connect("builder-inited", _declare_parallel_safe)
     app.connect("builder-inited", _preload)
     app.connect("builder-inited", _balance_chunks)
+    app.connect("builder-inited", _read_pages_as_ready)
+    app.connect("source-read", _wait_for_notebook)
     app.connect("config-inited", _add_vendor_static)
     from pybtex.plugin import register_plugin
 
