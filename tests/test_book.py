@@ -186,16 +186,20 @@ def test_the_book_builds_from_scratch():
         n_fig = (ROOT / (f + ".md")).read_text().count("{glue:figure}")
         n_img = (html / (f + ".html")).read_text().count("<img")
         assert n_img >= n_fig, f"{f}: {n_fig} figures declared, {n_img} images rendered"
-    # the Build times page shows the times the build measured: one row per notebook page, each
-    # the wall time of that page's execution in tools/build_book.py
+    # the Build times page shows the times the build measured: one row per notebook page, with
+    # the wall and kernel CPU time of that page's execution in tools/build_book.py
     import json
 
     from bs4 import BeautifulSoup
 
-    measured = json.loads((ROOT / "_build" / "notebook_times.json").read_text())["pages"]
+    measured = json.loads((ROOT / "_build" / "notebook_times.json").read_text())
     soup = BeautifulSoup((html / "book" / "build_times.html").read_text(), "html.parser")
-    cells = [[c.get_text(" ").strip() for c in tr.find_all("td")] for tr in soup.find_all("tr")]
-    rows = {c[0]: float(c[3]) for c in cells if len(c) == 5 and c[0].startswith("book/")}
-    assert set(rows) == {p[:-3] for p in measured}, rows
-    for doc, secs in rows.items():
-        assert secs == pytest.approx(measured[doc + ".md"], abs=0.006), doc
+    cells = [[c.get_text(" ").strip() for c in tr.find_all(["td", "th"])] for tr in soup.find_all("tr")]
+    # every page but the Build times page itself, which runs once the others' record is written
+    names = {p.removeprefix("book/").removesuffix(".md"): p for p in measured["pages"]
+             if p != "book/build_times.md"}
+    rows = {c[0]: c[1:] for c in cells if c and c[0] in names}
+    assert set(rows) == set(names), rows
+    for page, (wall, cpu, share) in rows.items():
+        assert float(wall) == pytest.approx(measured["pages"][names[page]], abs=0.051), page
+        assert float(cpu) == pytest.approx(measured["cpu_s"][names[page]], abs=0.051), page

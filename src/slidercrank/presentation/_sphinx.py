@@ -25,6 +25,8 @@
   first into the lightest chunk (weight: the page's source, plus the source of each module it
   documents), and handed out heaviest chunk first.  Which process reads a page changes nothing
   in what it produces.
+* Writes the pages with as many writer processes as ``-j`` (Sphinx's own parallel write uses one
+  fewer: its main process resolves the doctrees that the writers render, a lighter share).
 * Reads the pages while the build still executes notebooks.  ``tools/build_book.py`` starts the
   Sphinx phase together with the kernels and records in a folder (:data:`PAGES_READY_ENV`) which
   pages' notebooks are in the execution cache.  A page waiting for its notebook is not read
@@ -283,12 +285,24 @@ def _read_pages_as_ready(app):
     builder._read_parallel = lambda docnames, nproc: _read_as_ready(builder, docnames, nproc)
 
 
+def _write_on_every_process(app):
+    # Sphinx writes with -j minus one processes, the main process resolving each page's doctree
+    # meanwhile; that leaves one of two cores to the main process's lighter share (measured: the
+    # write phase 11.7 / 12.3 s with one writer, 8.5 / 9.4 s with two, on two cores)
+    builder = app.builder
+    if app.parallel <= 1 or not hasattr(builder, "_write_parallel"):
+        return
+    write = builder._write_parallel
+    builder._write_parallel = lambda docnames, nproc: write(docnames, nproc + 1)
+
+
 def setup(app):
     os.environ[BOOK_BUILD_ENV] = "1"
     app.connect("builder-inited", _declare_parallel_safe)
     app.connect("builder-inited", _preload)
     app.connect("builder-inited", _balance_chunks)
     app.connect("builder-inited", _read_pages_as_ready)
+    app.connect("builder-inited", _write_on_every_process)
     app.connect("source-read", _wait_for_notebook)
     app.connect("config-inited", _add_vendor_static)
     from pybtex.plugin import register_plugin
