@@ -155,3 +155,66 @@ def test_the_record_of_pages_must_exist(tmp_path):
     (tmp_path / "awaited.json").write_text('{"pages": ["book/a"]}')
     with pytest.raises(ValueError, match="no readable awaited.json"):
         PagesReady(tmp_path)
+
+
+def _writer():
+    import sys
+
+    for i in range(3):
+        print(f"line {i} θ", flush=True)
+        sys.stdout.write("part")
+        sys.stdout.flush()
+        time.sleep(0.05)
+        print("ial", flush=True)
+    sys.stdout.write("last, without a newline")
+    raise SystemExit(3)
+
+
+def _sleeper(pidfile):
+    import os
+
+    if os.fork() == 0:              # a reader of the Sphinx phase
+        time.sleep(60)
+        os._exit(0)
+    Path(pidfile).write_text("ready")
+    time.sleep(60)
+
+
+def test_the_forked_phase_is_shown_whole_and_stopped_whole(tmp_path):
+    """The Sphinx phase's log is passed on line by line as written (a line written in two parts
+    is one line, the last line without a newline too) with the child's exit code; stopping it
+    ends its whole process group, readers included."""
+    import sys
+
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tools"))
+    import build_book
+
+    lines = []
+    pid = build_book._fork(_writer, (), tmp_path / "a.log")
+    assert build_book._follow(pid, tmp_path / "a.log", lines.append) == 3
+    assert lines == ["line 0 θ\n", "partial\n", "line 1 θ\n", "partial\n", "line 2 θ\n",
+                     "partial\n", "last, without a newline"]
+    flag = tmp_path / "ready"
+    pid = build_book._fork(_sleeper, (str(flag),), tmp_path / "b.log")
+    while not flag.exists():
+        time.sleep(0.02)
+    t = time.perf_counter()
+    build_book._stop(pid)
+    assert time.perf_counter() - t < 10
+    # no process of the group is left running (an orphaned reader may stay a zombie until the
+    # system reaps it)
+    def running(group):
+        left = []
+        for stat in Path("/proc").glob("[0-9]*/stat"):
+            try:
+                fields = stat.read_text().rsplit(")", 1)[1].split()
+            except OSError:
+                continue
+            if int(fields[2]) == group and fields[0] != "Z":
+                left.append(stat.parent.name)
+        return left
+
+    deadline = time.perf_counter() + 5
+    while running(pid) and time.perf_counter() < deadline:
+        time.sleep(0.05)
+    assert not running(pid)

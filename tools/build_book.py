@@ -247,17 +247,19 @@ def _fork(func, args, log: Path) -> int:
 
 def _follow(pid: int, log: Path, echo) -> int:
     """Pass each line of ``log`` to ``echo`` as the child ``pid`` writes it; its exit code."""
-    with open(log, errors="replace") as f:
-        status = None
+    with open(log, "rb") as f:
+        rest, status = b"", None
         while True:
-            line = f.readline()
-            if line.endswith("\n") or (line and status is not None):
-                echo(line)
+            data = f.read()
+            if data:
+                *lines, rest = (rest + data).split(b"\n")
+                for line in lines:
+                    echo(line.decode(errors="replace") + "\n")
                 continue
-            if status is not None:
+            if status is not None:   # exited, and everything it wrote has been read
+                if rest:
+                    echo(rest.decode(errors="replace"))
                 return os.waitstatus_to_exitcode(status)
-            if line:                 # a partial line: the rest is still being written
-                f.seek(f.tell() - len(line.encode()))
             done, st = os.waitpid(pid, os.WNOHANG)
             if done:
                 status = st
