@@ -107,14 +107,11 @@ def test_balanced_chunks_spread_heavy_pages():
 
 
 def _awaiting(tmp_path, pid=None):
-    import json
     import os
 
     from slidercrank.presentation._sphinx import PagesReady
 
-    (tmp_path / "awaited.json").write_text(json.dumps({"pages": ["book/a", "book/b"],
-                                                       "pid": pid or os.getpid()}))
-    return PagesReady(tmp_path)
+    return PagesReady.record(tmp_path / "pages", ["book/a", "book/b"], pid or os.getpid())
 
 
 def test_a_page_is_read_once_its_notebook_is_cached(tmp_path):
@@ -122,17 +119,22 @@ def test_a_page_is_read_once_its_notebook_is_cached(tmp_path):
     marked done (not before), and stops with the page's name if its notebook failed."""
     import threading
 
+    from slidercrank.presentation._sphinx import PagesReady
+
     ready = _awaiting(tmp_path)
-    (tmp_path / "book").mkdir()
-    assert ready.state("book/a") is None
-    timer = threading.Timer(0.3, (tmp_path / "book" / "a.done").touch)
+    # what the Sphinx phase reads back is what the build recorded
+    reader = PagesReady(tmp_path / "pages")
+    assert reader.pages == ["book/a", "book/b"] and reader.state("book/a") is None
+    timer = threading.Timer(0.3, ready.mark, ("book/a", "done"))
     timer.start()
     t = time.perf_counter()
-    ready.wait("book/a")
-    assert time.perf_counter() - t >= 0.25 and ready.state("book/a") == "done"
-    (tmp_path / "book" / "b.failed").touch()
+    reader.wait("book/a")
+    assert time.perf_counter() - t >= 0.25 and reader.state("book/a") == "done"
+    ready.mark("book/b", "failed")
     with pytest.raises(RuntimeError, match="book/b: its notebook raised"):
-        ready.wait("book/b")
+        reader.wait("book/b")
+    with pytest.raises(ValueError, match="state must be 'done' or 'failed'"):
+        ready.mark("book/a", "started")
 
 
 def test_a_reader_does_not_wait_for_a_build_that_ended(tmp_path):

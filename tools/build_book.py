@@ -123,8 +123,7 @@ def execute(path: str, timeout: int, zygote: str | None = None
     seconds of the kernel, notebook, error).  With ``zygote`` (a socket path) the kernel is
     forked by the zygote of ``tools/kernel_zygote.py`` instead of started from scratch."""
     import nbformat
-    from nbclient import execute as executenb
-    from nbclient.exceptions import CellExecutionError, CellTimeoutError
+    from jupyter_cache.executors.utils import single_nb_execution
 
     p = Path(path)
     nb = read_notebook(p)
@@ -134,19 +133,9 @@ def execute(path: str, timeout: int, zygote: str | None = None
 
         kernel_zygote.wait_for(zygote)
         kw["kernel_manager_class"] = kernel_zygote.kernel_manager_class(zygote, forked)
-    # jupyter-cache's single_nb_execution (what myst-nb's cache mode calls), without importing
-    # jupyter-cache into every worker: nbclient with the page's folder as working folder
-    if "execution" in nb.metadata:
-        timeout = nb.metadata.execution.get("timeout", timeout)
-    error = None
     before = os.times()
-    start = time.perf_counter()
-    try:
-        executenb(nb, cwd=str(p.parent), timeout=timeout, allow_errors=False, record_timing=False,
-                  **kw)
-    except (CellExecutionError, CellTimeoutError):
-        error = traceback.format_exc()
-    secs = time.perf_counter() - start
+    result = single_nb_execution(nb, cwd=str(p.parent), timeout=timeout, allow_errors=False,
+                                 meta_override=True, **kw)
     after = os.times()
     # the kernel is a child of this worker, waited for at shutdown: its CPU time, independent of
     # what else the machine runs (the wall time is not); a forked kernel is the zygote's child,
@@ -155,20 +144,14 @@ def execute(path: str, timeout: int, zygote: str | None = None
     for proc in forked:
         proc.wait(timeout=30)
         cpu += proc.cpu_s
-    if error is not None:
-        return path, secs, cpu, None, error
-    return path, secs, cpu, nbformat.writes(nb), None
+    if result.err is not None:
+        return path, result.time, cpu, None, result.exc_string or repr(result.err)
+    return path, result.time, cpu, nbformat.writes(nb), None
 
 
-def _mark(path: Path, state: str) -> None:
-    """Record for the Sphinx phase that the page ``path`` is cached ("done") or "failed"."""
-    marker = READY / f"{docname(path)}.{state}"
-    marker.parent.mkdir(parents=True, exist_ok=True)
-    marker.touch()
-
-
-def _collect(futures, cache, times, cpus, failed, t0) -> None:
-    """Store each executed page in the cache as it finishes (its time, its CPU)."""
+def _collect(futures, cache, ready, times, cpus, failed, t0) -> None:
+    """Store each executed page in the cache as it finishes (its time, its CPU), and mark it in
+    ``ready`` (``presentation._sphinx.PagesReady``) for the Sphinx phase."""
     import nbformat
     from jupyter_cache.base import CacheBundleIn
 
@@ -181,7 +164,7 @@ def _collect(futures, cache, times, cpus, failed, t0) -> None:
         rel = Path(path).relative_to(ROOT).as_posix()
         if err is not None:
             failed.append((rel, err))
-            _mark(Path(path), "failed")
+            ready.mark(docname(Path(path)), "failed")
             print(f"  FAILED {rel} after {secs:.1f} s", flush=True)
             continue
         times[rel] = secs
@@ -189,7 +172,7 @@ def _collect(futures, cache, times, cpus, failed, t0) -> None:
         nb = nbformat.reads(text, as_version=4)
         cache.cache_notebook_bundle(CacheBundleIn(nb, path, data={"execution_seconds": secs}),
                                     check_validity=False, overwrite=True)
-        _mark(Path(path), "done")
+        ready.mark(docname(Path(path)), "done")
         print(f"  {secs:6.1f} s  {rel}  (kernel CPU {cpu:.1f} s; at {time.perf_counter() - t0:.0f} s)",
               flush=True)
 
@@ -284,9 +267,6 @@ def docname(path: Path) -> str:
 
 
 def main(argv: list[str]) -> int:
-    if argv[:1] == ["--jupyter-book"]:
-        jupyter_book(int(argv[1]), argv[2:])
-        return 0
     jobs = os.cpu_count() or 1
     if "--jobs" in argv:
         i = argv.index("--jobs")
@@ -331,9 +311,11 @@ def main(argv: list[str]) -> int:
     if kernel_zygote.enabled() and len(pages) > 1:
         zygote = kernel_zygote.Zygote()
         zygote.start()
-    import nbclient  # noqa: F401  (the workers fork from here: one import for both)
-    import nbformat  # noqa: F401
+    import nbformat  # noqa: F401  (the workers fork from here: one import for all)
     from jupyter_cache import get_cache
+    from jupyter_cache.executors.utils import single_nb_execution  # noqa: F401
+
+    from slidercrank.presentation._sphinx import PagesReady
 
     cache = get_cache(str(CACHE))
     cache.list_cache_records()       # creates the database before the Sphinx phase opens it
@@ -343,9 +325,7 @@ def main(argv: list[str]) -> int:
     # while the zygote imports; it reads each page once the page's notebook is cached, which this
     # process records in READY (presentation._sphinx)
     write_config()
-    READY.mkdir()
-    (READY / "awaited.json").write_text(json.dumps({"pages": [docname(p) for p in pages + last],
-                                                    "pid": os.getpid()}))
+    ready = PagesReady.record(READY, [docname(p) for p in pages + last], os.getpid())
     args = ["build", str(ROOT), "--all", "--config", str(CONFIG), *flags]
     print(f"build_book: jupyter-book {' '.join(args)}  (Sphinx on {jobs} processes, from now on;"
           f" its output follows the notebooks')", flush=True)
@@ -363,7 +343,7 @@ def main(argv: list[str]) -> int:
         with ProcessPoolExecutor(max_workers=jobs) as pool:
             futures = [pool.submit(execute, str(p), timeout, zygote.sock if zygote else None)
                        for p in pages]
-            _collect(futures, cache, times, cpus, failed, t0)
+            _collect(futures, cache, ready, times, cpus, failed, t0)
             zcpu = zygote.wait_ready().get("cpu_s", 0.0) if zygote else 0.0
             record = BUILD / "notebook_times.json"
 
@@ -376,7 +356,7 @@ def main(argv: list[str]) -> int:
             if last and not failed:
                 write_record()
                 _collect([pool.submit(execute, str(p), timeout, zygote.sock if zygote else None)
-                          for p in last], cache, times, cpus, failed, t0)
+                          for p in last], cache, ready, times, cpus, failed, t0)
     except BaseException:
         _stop(sphinx)
         raise

@@ -38,6 +38,7 @@
 """
 from __future__ import annotations
 
+import functools
 import importlib.util
 import json
 import os
@@ -164,8 +165,25 @@ class PagesReady:
     """The build's record of which pages' notebooks have been executed into the cache.
 
     ``folder`` holds ``awaited.json`` (``{"pages": [docname, ...], "pid": build process id}``,
-    written before the Sphinx phase starts) and, as each notebook is cached, ``<docname>.done``
-    (or ``<docname>.failed``)."""
+    written by :meth:`record` before the Sphinx phase starts) and, as each notebook is cached,
+    ``<docname>.done`` (or ``<docname>.failed``), written by :meth:`mark`."""
+
+    @classmethod
+    def record(cls, folder, pages, pid: int) -> "PagesReady":
+        """Start a record in the new folder ``folder``: the Sphinx phase awaits ``pages``
+        (docnames) from the build process ``pid``."""
+        folder = Path(folder)
+        folder.mkdir()
+        (folder / "awaited.json").write_text(json.dumps({"pages": list(pages), "pid": pid}))
+        return cls(folder)
+
+    def mark(self, docname: str, state: str) -> None:
+        """Record that ``docname``'s notebook is in the cache ("done") or has "failed"."""
+        if state not in ("done", "failed"):
+            raise ValueError(f"state must be 'done' or 'failed', got {state!r}")
+        marker = self.folder / f"{docname}.{state}"
+        marker.parent.mkdir(parents=True, exist_ok=True)
+        marker.touch()
 
     def __init__(self, folder):
         self.folder = Path(folder)
@@ -205,7 +223,14 @@ class PagesReady:
 def pages_ready():
     """The build's :class:`PagesReady`, or None outside a build that executes while Sphinx reads."""
     folder = os.environ.get(PAGES_READY_ENV)
-    return PagesReady(folder) if folder else None
+    return _pages_ready(folder) if folder else None
+
+
+@functools.lru_cache(maxsize=1)
+def _pages_ready(folder: str) -> PagesReady:
+    # read once per process (the readers fork from the Sphinx process that read it): the list of
+    # pages and the build's pid do not change; the marks are looked up afresh by ``state``
+    return PagesReady(folder)
 
 
 def _wait_for_notebook(app, docname, source):
@@ -230,8 +255,8 @@ def _read_as_ready(builder, docnames: list[str], nproc: int) -> None:
 
     ready = pages_ready()
     names = set(docnames)
-    awaited = [d for d in ready.pages if d in names]
-    now = [d for d in docnames if d not in set(awaited)]
+    awaited = [d for d in ready.pages if d in names]          # in the order the build starts them
+    now = sorted(names.difference(awaited))
     chunks = balanced_chunks({d: _weight(builder.app, d) for d in now}, nproc) if now else []
     merged: list[list[str]] = []
 
@@ -287,8 +312,9 @@ def _read_pages_as_ready(app):
 
 def _write_on_every_process(app):
     # Sphinx writes with -j minus one processes, the main process resolving each page's doctree
-    # meanwhile; that leaves one of two cores to the main process's lighter share (measured: the
-    # write phase 11.7 / 12.3 s with one writer, 8.5 / 9.4 s with two, on two cores)
+    # meanwhile; that leaves one of two cores to the main process's lighter share (measured on
+    # two cores, alternating, same cache: write phase 15.2 / 12.8 / 10.8 s with one writer,
+    # 11.1 / 9.8 / 13.5 s with two: a small gain on a noisy machine)
     builder = app.builder
     if app.parallel <= 1 or not hasattr(builder, "_write_parallel"):
         return
