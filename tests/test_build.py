@@ -220,3 +220,21 @@ def test_the_forked_phase_is_shown_whole_and_stopped_whole(tmp_path):
     while running(pid) and time.perf_counter() < deadline:
         time.sleep(0.05)
     assert not running(pid)
+
+
+def test_the_search_index_stems_with_the_compiled_stemmer_and_the_same_stems():
+    """Sphinx's English search index stems every word of the book with snowballstemmer, which
+    uses the compiled PyStemmer when it is installed (about 100 times faster); its porter stems
+    are those of the pure-Python stemmer, word for word."""
+    import re
+
+    import snowballstemmer
+    from snowballstemmer.porter_stemmer import PorterStemmer
+
+    compiled = snowballstemmer.stemmer("porter")
+    assert type(compiled).__module__ == "Stemmer"
+    root = Path(__file__).resolve().parents[1]
+    text = " ".join(p.read_text(encoding="utf-8") for p in sorted((root / "book").glob("*.md")))
+    words = sorted(set(re.findall(r"[a-z]{2,}", text.lower())))
+    assert len(words) > 2000
+    assert compiled.stemWords(words) == PorterStemmer().stemWords(words)
