@@ -11,17 +11,17 @@
   which Sphinx reads as "unknown": a warning, an error under ``-W``, and a serial read).  Both keep
   no state in the build environment: the first adds node classes and LaTeX-only transforms, the
   second replaces the section numbering that Sphinx runs once, after all documents are read
-  and merged.  So ``tools/build_book.py`` can read and write the pages on every core.
+  and merged.  So Sphinx can read (its own parallel read) and write the pages on every core.
 * Adds ``book/_static/vendor`` (the pinned MathJax that ``mathjax_path`` in ``_config.yml`` points
   at) to ``html_static_path`` when the folder exists, so it is copied into ``_build/html/_static``;
   a throw-away book without it still builds (its pages then have no typeset math).
 * In a parallel build, imports the package's modules in the main process before the pages are
-  read: Sphinx forks its readers from it, so autodoc's imports (about 2 s, most of the API pages'
-  reading time) are paid once instead of once per reader (myst-nb's execution cache is imported
-  there already, when it opens the cache).
+  read: when Sphinx forks its readers from it (its own parallel read), autodoc's imports (about
+  2 s, most of the API pages' reading time) are paid once instead of once per reader (myst-nb's
+  execution cache is imported there already, when it opens the cache).
 * Balances the parallel read and write: Sphinx cuts the sorted page names into equal-length
   chunks, which put every heavy API page (the autodoc of dozens of modules) into the first
-  chunk, read by one process while the other idles.  The chunks are instead filled heaviest page
+  chunk, handled by one process while the other idles.  The chunks are instead filled heaviest page
   first into the lightest chunk (weight: the page's source, plus the source of each module it
   documents), and handed out heaviest chunk first.  Which process reads a page changes nothing
   in what it produces.
@@ -31,10 +31,11 @@
   Sphinx phase together with the kernels and records in a folder (:data:`PAGES_READY_ENV`) which
   pages' notebooks are in the execution cache.  A page waiting for its notebook is not read
   before the notebook is there (``source-read`` waits for it, and stops the build if the notebook
-  failed or the build process is gone), and the parallel read hands out the other pages first,
-  then each awaited page as its notebook arrives, so no reader sits waiting while a finished page
-  could be read.  What is read is the same notebook the sequential build would read: the cache
-  entry the build wrote.
+  failed or the build process is gone).  The Sphinx process reads the other pages first, then
+  each awaited page as its notebook arrives, so it never sits waiting while a finished page could
+  be read; it reads them itself, not in forked readers (the kernels keep the cores busy, and a
+  serial read costs less CPU), and writes them in parallel.  What is read is the same notebook
+  the sequential build would read: the cache entry the build wrote.
 """
 from __future__ import annotations
 
@@ -42,7 +43,6 @@ import functools
 import importlib.util
 import json
 import os
-import pickle
 import re
 import time
 from pathlib import Path
@@ -244,70 +244,50 @@ def _wait_for_notebook(app, docname, source):
             raise ExtensionError(str(exc)) from None
 
 
-def _read_as_ready(builder, docnames: list[str], nproc: int) -> None:
-    """Sphinx's parallel read (``Builder._read_parallel``), in the order the notebooks arrive:
-    the pages that wait for none first (in balanced chunks, one per process), then each awaited
-    page in its own chunk as soon as its notebook is cached."""
+def _read_as_ready(builder, docnames: list[str]) -> None:
+    """Sphinx's read, in the order the notebooks arrive, in the Sphinx process itself: the pages
+    that wait for none first, then each awaited page as soon as its notebook is cached."""
     from sphinx.locale import __
     from sphinx.util import logging
-    from sphinx.util.display import display_chunk, status_iterator
-    from sphinx.util.parallel import ParallelTasks
+    from sphinx.util.display import status_iterator
 
     ready = pages_ready()
     names = set(docnames)
     awaited = [d for d in ready.pages if d in names]          # in the order the build starts them
     now = sorted(names.difference(awaited))
-    chunks = balanced_chunks({d: _weight(builder.app, d) for d in now}, nproc) if now else []
-    merged: list[list[str]] = []
 
-    def labels():
-        while True:
-            yield merged[-1]
+    def arrivals():
+        yield from now
+        pending = list(awaited)
+        while pending:
+            # a failed page is read too: its source-read stops the build with the reason
+            arrived = [d for d in pending if ready.state(d) is not None]
+            if not arrived:
+                ready.check_build()
+                time.sleep(POLL_S)
+            for docname in arrived:
+                pending.remove(docname)
+                yield docname
 
-    total = len(chunks) + len(awaited)
-    progress = status_iterator(labels(), __("reading sources... "), "purple", total,
-                               builder.app.verbosity, stringify_func=display_chunk)
-    for docname in docnames:
+    for docname in status_iterator(arrivals(), __("reading sources... "), "purple", len(names),
+                                   builder.app.verbosity):
         builder.events.emit("env-purge-doc", builder.env, docname)
         builder.env.clear_doc(docname)
-
-    def read_process(docs: list[str]) -> bytes:
-        builder.env.app = builder.app
-        for docname in docs:
-            builder.read_doc(docname, _cache=False)
-        return pickle.dumps(builder.env, pickle.HIGHEST_PROTOCOL)
-
-    def merge(docs: list[str], otherenv: bytes) -> None:
-        builder.env.merge_info_from(docs, pickle.loads(otherenv), builder.app)
-        merged.append(docs)
-        next(progress)
-
-    tasks = ParallelTasks(nproc)
-    for chunk in chunks:
-        tasks.add_task(read_process, chunk, merge)
-    pending = list(awaited)
-    while pending:
-        # a failed page is handed out too: its reader stops the build with the reason
-        arrived = [d for d in pending if ready.state(d) is not None]
-        for docname in arrived:
-            pending.remove(docname)
-            tasks.add_task(read_process, [docname], merge)
-        if not arrived:
-            ready.check_build()
-            # merge finished readers and start queued ones while the notebooks execute
-            if not tasks._join_one():
-                time.sleep(POLL_S)
-    tasks.join()
+        builder.read_doc(docname)
     logging.getLogger(__name__).info("")
 
 
 def _read_pages_as_ready(app):
-    from sphinx.util.parallel import ParallelTasks
-
-    if pages_ready() is None or app.parallel <= 1 or not hasattr(ParallelTasks, "_join_one"):
-        return      # Sphinx's own read, in which source-read still waits for each notebook
+    if pages_ready() is None:
+        return
+    # serial even with -j: the kernels keep the cores busy while the pages are read, and forked
+    # readers cost CPU that a serial read does not (each reader's environment pickled back and
+    # merged, its doctrees unpickled again to be written; measured on two cores with every
+    # notebook cached: 25.8 s of CPU against 33.7 s for the same Sphinx phase, 22.5 s of wall
+    # against 24.4 s)
     builder = app.builder
-    builder._read_parallel = lambda docnames, nproc: _read_as_ready(builder, docnames, nproc)
+    builder._read_serial = lambda docnames: _read_as_ready(builder, docnames)
+    builder._read_parallel = lambda docnames, nproc: _read_as_ready(builder, docnames)
 
 
 def _write_on_every_process(app):
