@@ -238,3 +238,59 @@ def test_the_search_index_stems_with_the_compiled_stemmer_and_the_same_stems():
     words = sorted(set(re.findall(r"[a-z]{2,}", text.lower())))
     assert len(words) > 2000
     assert compiled.stemWords(words) == PorterStemmer().stemWords(words)
+
+
+def _figure_project(root: Path, pages: int = 3) -> None:
+    root.mkdir()
+    (root / "conf.py").write_text("extensions = ['slidercrank.presentation._sphinx']\nnumfig = True\n"
+                                  "exclude_patterns = ['_build']\n")
+    (root / "index.rst").write_text("Index\n=====\n\n.. toctree::\n   :numbered:\n\n"
+                                    + "".join(f"   p{i}\n" for i in range(pages)))
+    img = root / "dot.png"
+    img.write_bytes(bytes.fromhex("89504e470d0a1a0a0000000d4948445200000001000000010806000000"
+                                  "1f15c4890000000d49444154789c6360000002000100e527de5e0000000049454e44ae426082"))
+    for i in range(pages):
+        figs = "".join(f".. figure:: dot.png\n   :name: f{i}-{k}\n\n   Figure {k} of page {i}.\n\n"
+                       for k in range(i + 1))
+        (root / f"p{i}.rst").write_text(f"Page {i}\n======\n\n{figs}See :numref:`f{i}-0`.\n")
+
+
+def test_figures_numbered_from_memory_as_from_the_pickles(tmp_path, monkeypatch):
+    """After a serial read the figure numbers come from the doctrees in memory (no doctree is
+    unpickled for them), and they are the numbers Sphinx's own walk over the pickles gives."""
+    from sphinx.application import Sphinx
+    from sphinx.environment import BuildEnvironment
+    from sphinx.environment.collectors.toctree import TocTreeCollector
+
+    root = tmp_path / "src"
+    _figure_project(root)
+    unpickled = []
+    get = BuildEnvironment.get_doctree
+    monkeypatch.setattr(BuildEnvironment, "get_doctree",
+                        lambda self, docname: unpickled.append(docname) or get(self, docname))
+    app = Sphinx(str(root), str(root), str(tmp_path / "html"), str(tmp_path / "doctrees"), "html",
+                 status=None, warning=None, freshenv=True)
+    numbering = TocTreeCollector.assign_figure_numbers
+    assert getattr(numbering, "_from_memory", False)
+    during = []
+
+    def spy(self, env):
+        n = len(unpickled)
+        try:
+            return numbering(self, env)
+        finally:
+            during.append(unpickled[n:])
+
+    monkeypatch.setattr(TocTreeCollector, "assign_figure_numbers", spy)
+    app.build()
+    assert during == [[]]                      # ran once, unpickling nothing
+    numbers = {d: dict(v["figure"]) for d, v in app.env.toc_fignumbers.items()}
+    # page i has the figures (i+1).1 ... (i+1).(i+1)
+    assert numbers == {f"p{i}": {f"f{i}-{k}": (i + 1, k + 1) for k in range(i + 1)} for i in range(3)}
+    # Sphinx's own numbering, from the pickles, gives the same
+    app.env.toc_fignumbers = {}
+    numbering.__wrapped__(TocTreeCollector(), app.env)
+    assert {d: dict(v["figure"]) for d, v in app.env.toc_fignumbers.items()} == numbers
+    assert len(unpickled) >= 4                 # index and the three pages, this time
+    html = (tmp_path / "html" / "p2.html").read_text()
+    assert "Fig. 3.1" in html and "Fig. 3.3" in html

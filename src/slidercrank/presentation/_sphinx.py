@@ -25,6 +25,9 @@
   first into the lightest chunk (weight: the page's source, plus the source of each module it
   documents), and handed out heaviest chunk first.  Which process reads a page changes nothing
   in what it produces.
+* Numbers the figures from the doctrees still in memory after a serial read (Sphinx unpickles
+  every page's doctree again only to walk it: about 1 s between the last read and the first
+  write).
 * Writes the pages with as many writer processes as ``-j`` (Sphinx's own parallel write uses one
   fewer: its main process resolves the doctrees that the writers render, a lighter share).
 * Reads the pages while the build still executes notebooks.  ``tools/build_book.py`` starts the
@@ -290,6 +293,32 @@ def _read_pages_as_ready(app):
     builder._read_parallel = lambda docnames, nproc: _read_as_ready(builder, docnames)
 
 
+def _number_figures_from_memory(app):
+    # Sphinx numbers the figures after the read by unpickling every page's doctree only to walk
+    # it (about 1 s, serial, between the last page read and the first page written); a page read
+    # in this process is still in memory, waiting to be written, and the walk only looks at it
+    from sphinx.environment.collectors.toctree import TocTreeCollector
+
+    original = TocTreeCollector.assign_figure_numbers
+    if getattr(original, "_from_memory", False):
+        return
+
+    def assign_figure_numbers(self, env):
+        in_memory = getattr(env, "_write_doc_doctree_cache", None)
+        if not in_memory or "get_doctree" in vars(env):
+            return original(self, env)
+        stored = env.get_doctree
+        env.get_doctree = lambda docname: in_memory[docname] if docname in in_memory else stored(docname)
+        try:
+            return original(self, env)
+        finally:
+            del env.get_doctree
+
+    assign_figure_numbers._from_memory = True
+    assign_figure_numbers.__wrapped__ = original
+    TocTreeCollector.assign_figure_numbers = assign_figure_numbers
+
+
 def _write_on_every_process(app):
     # Sphinx writes with -j minus one processes, the main process resolving each page's doctree
     # meanwhile; that leaves one of two cores to the main process's lighter share (measured on
@@ -309,6 +338,7 @@ def setup(app):
     app.connect("builder-inited", _balance_chunks)
     app.connect("builder-inited", _read_pages_as_ready)
     app.connect("builder-inited", _write_on_every_process)
+    app.connect("builder-inited", _number_figures_from_memory)
     app.connect("source-read", _wait_for_notebook)
     app.connect("config-inited", _add_vendor_static)
     from pybtex.plugin import register_plugin
