@@ -365,3 +365,116 @@ def test_book_build_marker_and_vendor_static(tmp_path, monkeypatch):
     cfg = SimpleNamespace(html_static_path=[])
     dict(hooks)["config-inited"](SimpleNamespace(confdir=str(tmp_path / "elsewhere")), cfg)
     assert cfg.html_static_path == []                       # no vendor folder: nothing added
+
+
+def _pixels(png: bytes) -> np.ndarray:
+    import io
+
+    from PIL import Image
+
+    return np.asarray(Image.open(io.BytesIO(png)).convert("RGBA")).astype(int)
+
+
+def _tight_savefig(fig, dpi=200) -> bytes:
+    import io
+
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=dpi, bbox_inches="tight")
+    return buf.getvalue()
+
+
+def _book_like_figure(layout: bool):
+    plotting.use_style()
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(7, 5.6))
+    x = np.linspace(0.0, 10.0, 400)
+    for k in range(3):
+        a1.semilogy(x, np.exp(np.sin(x * (k + 1))), label=rf"$K\cos\theta$, mode {k + 1}")
+        a2.plot(x, np.cos(x * k), label=f"curve {k}")
+    a1.set_ylabel(r"largest $|\mu|$")
+    a1.legend(fontsize=8)
+    a2.set_xlabel(r"crank angle $\theta$ (deg)")
+    sec = a2.secondary_yaxis("right", functions=(lambda y: 2 * y, lambda y: y / 2))
+    sec.set_ylabel("% of L")
+    fig.suptitle("a figure as the chapters draw them")
+    if layout:
+        fig.tight_layout()
+    return fig
+
+
+@pytest.mark.parametrize("layout", [True, False])
+def test_render_png_is_the_tight_savefig_painted_once(layout):
+    """The same pixels as matplotlib's tight savefig (its edges rounded to whole pixels)."""
+    ref = _pixels(_tight_savefig(_book_like_figure(layout)))
+    fig = _book_like_figure(layout)
+    new = _pixels(plotting.render_png(fig, 200, tight=True))
+    assert fig.dpi == plotting.FIGURE_DPI                 # the figure is left as it was
+    assert all(0 <= b - a <= 2 for a, b in zip(ref.shape[:2], new.shape[:2])), (ref.shape, new.shape)
+    h, w = ref.shape[0] - 2, ref.shape[1] - 2
+    best = min(int(np.abs(ref[i:i + h, j:j + w] - new[k:k + h, m:m + w]).max())
+               for i in range(3) for j in range(3) for k in range(3) for m in range(3)
+               if k + h <= new.shape[0] and m + w <= new.shape[1] and i + h <= ref.shape[0]
+               and j + w <= ref.shape[1])
+    assert best == 0
+    plt.close("all")
+
+
+def test_render_png_grows_the_canvas_like_savefig_when_an_artist_is_outside():
+    fig = _book_like_figure(True)
+    fig.legend(*fig.axes[0].get_legend_handles_labels(), loc="upper left", bbox_to_anchor=(1.02, 1.0))
+    png = plotting.render_png(fig, 200, tight=True)
+    width = plotting._png_size(png)[0]
+    assert width > 7 * 200                                 # wider than the canvas: the legend is in
+    assert png == _tight_savefig(fig)                      # matplotlib's own crop made it
+    plt.close("all")
+
+
+def test_inline_retina_formatter_paints_once():
+    """In a kernel (an IPython shell), a figure's PNG output is render_png's, shown at half size."""
+    from IPython.core.interactiveshell import InteractiveShell
+    from matplotlib.figure import Figure
+
+    import base64
+
+    shell = InteractiveShell.instance()
+    try:
+        plotting.use_style()                    # in a shell: retina PNGs, painted by render_png
+        formatter = shell.display_formatter.formatters["image/png"]
+        ours = formatter.lookup_by_type(Figure)
+        assert ours.standard.func.__name__ == "retina_figure"
+        fig = _book_like_figure(True)           # (use_style again: ours replaced, not wrapped)
+        ours = formatter.lookup_by_type(Figure)
+        assert ours.standard.func.__name__ == "retina_figure"
+        data, meta = ours(fig)
+        png = base64.b64decode(data)
+        assert png == plotting.render_png(fig, 2 * fig.dpi, tight=True)
+        assert (meta["width"], meta["height"]) == tuple(v // 2 for v in plotting._png_size(png))
+        assert ours(plt.figure()) is None       # as IPython: an empty figure shows nothing
+        plotting._paint_once(shell)             # on a formatter that is not IPython's: left alone
+        assert formatter.lookup_by_type(Figure) is ours
+    finally:
+        plt.close("all")
+        InteractiveShell.clear_instance()
+
+
+def test_render_png_follows_savefig_bbox_by_default():
+    fig = _book_like_figure(True)
+    with matplotlib.rc_context({"savefig.bbox": None}):
+        assert plotting._png_size(plotting.render_png(fig, 100)) == (700, 560)
+    assert plotting._png_size(plotting.render_png(fig, 100, tight=False)) == (700, 560)
+    assert plotting._png_size(plotting.render_png(fig, 100))[0] < 700       # the house style crops
+    plt.close("all")
+
+
+@pytest.mark.parametrize("fig, kw, match", [
+    ("figure", {}, "fig must be a matplotlib Figure"),
+    (None, dict(dpi=0.0), "dpi"),
+    (None, dict(dpi=float("nan")), "dpi"),
+    (None, dict(dpi="high"), "dpi"),
+    (None, dict(dpi=-100.0), "dpi"),
+    (None, dict(tight="yes"), "tight"),
+])
+def test_render_png_bad(fig, kw, match):
+    target = fig if fig is not None else plt.figure()
+    with pytest.raises(ValueError, match=match):
+        plotting.render_png(target, **kw)
+    plt.close("all")

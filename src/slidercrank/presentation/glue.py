@@ -14,7 +14,6 @@ glue name, optionally followed by a format such as ``:.3f``); every figure is gl
 """
 from __future__ import annotations
 
-import io
 import math
 import numbers
 import os
@@ -118,9 +117,9 @@ def glue_text(name: str, text: str) -> None:
 def _png_2x(fig):
     from IPython.display import Image
 
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=2 * FIGURE_DPI)
-    return Image(data=buf.getvalue(), format="png", retina=True)
+    from .plotting import render_png
+
+    return Image(data=render_png(fig, 2 * FIGURE_DPI), format="png", retina=True)
 
 
 def glue_figure(name: str, fig, *, close: bool = True) -> None:

@@ -13,10 +13,10 @@ import numpy as np
 import matplotlib.pyplot as plt
 import pandas as pd
 
-from .._validate import text
+from .._validate import flag, positive, scalar, text
 
 __all__ = ["use_style", "STYLE", "COLORS", "OKABE_ITO", "FIGURE_DPI", "save_csv", "deg_axis", "reference_line",
-           "tidy_log_axis", "DATA_DIR"]
+           "tidy_log_axis", "DATA_DIR", "render_png"]
 
 #: The Okabe-Ito palette (Okabe & Ito 2008), distinguishable with every common colour-vision deficiency.
 OKABE_ITO = {
@@ -80,8 +80,109 @@ def use_style() -> None:
         from matplotlib_inline.backend_inline import set_matplotlib_formats
     except ImportError:  # plain Python: nothing to configure
         return
-    if get_ipython() is not None:
+    shell = get_ipython()
+    if shell is not None:
         set_matplotlib_formats("retina")
+        _paint_once(shell)
+
+
+def render_png(fig, dpi=None, tight=None) -> bytes:
+    """The figure as PNG bytes, as ``fig.savefig`` makes them, with its tight crop in half the
+    drawing time.
+
+    matplotlib's tight crop draws the figure twice: once to find where its artists are, once to
+    paint the cropped image.  Here the figure is painted once, at its full size, and the tight box
+    (padded by ``savefig.pad_inches``) is cut out of the pixels: the same image pixel for pixel,
+    its edges rounded outwards to whole pixels (``tests/test_presentation.py``).  Where an artist
+    reaches past the figure's edge (the tight box is then larger than the canvas), or the canvas
+    is not matplotlib's Agg, matplotlib's own tight ``savefig`` makes the image.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+    dpi : float, optional
+        Pixels per inch (default ``savefig.dpi`` of the house style: twice :data:`FIGURE_DPI`).
+    tight : bool, optional
+        Crop to the artists (``bbox_inches="tight"``); default: as ``savefig.bbox`` says (the
+        house style crops).  False: the whole canvas, drawn once as by ``savefig``.
+    """
+    import io
+    import math
+
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+    from PIL import Image
+
+    if not isinstance(fig, Figure):
+        raise ValueError(f"fig must be a matplotlib Figure, got {type(fig).__name__}")
+    if dpi is None:
+        dpi = mpl.rcParams["savefig.dpi"]
+        dpi = fig.dpi if dpi == "figure" else dpi
+    dpi = float(positive("dpi", scalar("dpi", dpi)))
+    tight = mpl.rcParams["savefig.bbox"] == "tight" if tight is None else flag("tight", tight)
+    canvas = fig.canvas
+    if not tight or not isinstance(canvas, FigureCanvasAgg) \
+            or type(canvas).print_png is not FigureCanvasAgg.print_png:
+        buf = io.BytesIO()
+        with mpl.rc_context({"savefig.bbox": "tight" if tight else None}):
+            fig.savefig(buf, format="png", dpi=dpi)
+        return buf.getvalue()
+    pad = mpl.rcParams["savefig.pad_inches"]
+    saved = fig.dpi, canvas.manager, canvas._device_pixel_ratio, canvas._is_saving
+    try:
+        # as savefig paints: no window to resize, one device pixel per pixel, "saving"
+        canvas.manager, canvas._device_pixel_ratio, canvas._is_saving = None, 1, True
+        fig.dpi = dpi
+        canvas.draw()
+        box = fig.get_tightbbox(canvas.get_renderer()).padded(pad)
+        width, height = canvas.get_width_height(physical=True)
+        x0, x1 = math.floor(box.x0 * dpi), math.ceil(box.x1 * dpi)
+        y0, y1 = math.floor(box.y0 * dpi), math.ceil(box.y1 * dpi)
+        if x0 >= 0 and y0 >= 0 and x1 <= width and y1 <= height:
+            pixels = np.asarray(canvas.buffer_rgba())[height - y1:height - y0, x0:x1]
+            buf = io.BytesIO()
+            Image.fromarray(pixels).save(buf, format="png", dpi=(dpi, dpi))
+            return buf.getvalue()
+    finally:
+        fig.dpi, canvas.manager, canvas._device_pixel_ratio, canvas._is_saving = saved
+    buf = io.BytesIO()                     # an artist outside the canvas: the canvas must grow
+    fig.savefig(buf, format="png", dpi=dpi, bbox_inches="tight")
+    return buf.getvalue()
+
+
+def _png_size(png: bytes) -> tuple[int, int]:
+    import struct
+
+    return struct.unpack(">II", png[16:24])
+
+
+def _paint_once(shell) -> None:
+    """Make the kernel's retina PNG of a figure (what a cell shows, what myst-nb glues) with
+    :func:`render_png`, when the inline backend's formatter is IPython's standard retina one with
+    its standard options; otherwise leave it."""
+    from binascii import b2a_base64
+
+    from matplotlib.figure import Figure
+
+    png = shell.display_formatter.formatters["image/png"]
+    standard = png.lookup_by_type(Figure)
+    keywords = getattr(standard, "keywords", None)
+    if getattr(standard, "func", None) is None or standard.func.__name__ != "retina_figure" \
+            or keywords is None or set(keywords) - {"base64", "bbox_inches"} \
+            or keywords.get("bbox_inches", "tight") != "tight":
+        return
+
+    def retina_png(fig):
+        if not fig.axes and not fig.lines:            # as IPython: an empty figure shows nothing
+            return None
+        data = render_png(fig, 2 * fig.dpi, tight=True)
+        w, h = _png_size(data)
+        if keywords.get("base64", False):
+            data = b2a_base64(data, newline=False).decode("ascii")
+        return data, {"width": w // 2, "height": h // 2}
+
+    retina_png.standard = standard
+    png.for_type(Figure, retina_png)
 
 
 def _check_ax(ax) -> None:
