@@ -99,7 +99,7 @@ FREE_TEXT_IN = {"StabilityChart": {"method"}, "check_rk4_step": {"where", "remed
                 "glue_number": {"name"}, "glue_text": {"name", "text"}, "glue_figure": {"name"},
                 "table": {"caption", "summary"}, "badge": {"value"}}
 #: Optional flags (default None: decided from the data) by function: a boolean is admissible.
-FLAGS_IN = {"locate": {"symmetric"}, "badge": {"value"}}
+FLAGS_IN = {"locate": {"symmetric"}, "badge": {"value"}, "render_png": {"tight"}}
 #: Parameters (by function) for which NaN is the documented "not computed" value.
 NAN_OK = {"ModalResponse": {"spectral_radius", "dtheta_deg"}, "LinearResult": {"dtheta_deg"}}
 #: Callables not fuzzed, with the reason (printed with the skip).

@@ -224,6 +224,7 @@ def _presentation_bases(g):
     for name in ("deg_axis", "tidy_log_axis"):
         o[name] = {"ax": ax}
     o["reference_line"] = {"ax": ax, "value": 2.0, "label": "reference"}
+    o["render_png"] = {"fig": fig, "dpi": 50.0}
     o["table"] = {"frame": frame}
     o["badge"] = {"value": "reproduced"}
 
