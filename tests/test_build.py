@@ -137,6 +137,18 @@ def test_a_page_is_read_once_its_notebook_is_cached(tmp_path):
         ready.mark("book/a", "started")
 
 
+def test_pages_arrive_in_the_order_their_notebooks_are_marked(tmp_path):
+    import threading
+
+    ready = _awaiting(tmp_path)
+    ready.mark("book/b", "failed")
+    timer = threading.Timer(0.3, ready.mark, ("book/a", "done"))
+    timer.start()
+    t = time.perf_counter()
+    assert list(ready.arrivals(["book/a", "book/b"])) == [("book/b", "failed"), ("book/a", "done")]
+    assert time.perf_counter() - t >= 0.25
+
+
 def test_a_reader_does_not_wait_for_a_build_that_ended(tmp_path):
     """A page whose build process has gone is never going to arrive: waiting for it raises."""
     import subprocess

@@ -19,8 +19,9 @@ uses one core.  This script (``make book``) runs the same work as two concurrent
    ``_build/_config_book.yml``), writing the pages with ``--jobs`` processes.  Its own process
    reads the pages without code while the first kernels run, and each notebook page once it is
    marked done (the book's Sphinx extension, ``slidercrank.presentation._sphinx``, waits for
-   it), so Sphinx takes each page's outputs from part 1 and the *Build times* page shows the times measured there.  Its output goes
-   to ``_build/sphinx.log`` and is shown once the notebooks are done.
+   it), so Sphinx takes each page's outputs from part 1 and the *Build times* page shows the
+   times measured there.  Its output goes to ``_build/sphinx.log`` and is shown once the
+   notebooks are done.
 
 A cell that raises stops the build with the traceback and a non-zero exit (the Sphinx part is
 stopped, nothing is built); the kernel rules of the venv (RuntimeWarning is an error, glue refuses

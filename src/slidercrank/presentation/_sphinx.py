@@ -213,11 +213,22 @@ class PagesReady:
         except PermissionError:
             pass
 
+    def arrivals(self, docnames):
+        """Yield ``(docname, state)`` for each of ``docnames`` as its notebook is marked, in the
+        order the marks appear; raise if the build process ends first."""
+        pending = list(docnames)
+        while pending:
+            arrived = [(d, s) for d in pending if (s := self.state(d)) is not None]
+            if not arrived:
+                self.check_build()
+                time.sleep(POLL_S)
+            for docname, state in arrived:
+                pending.remove(docname)
+                yield docname, state
+
     def wait(self, docname: str) -> None:
         """Return once ``docname``'s notebook is in the cache; raise if it failed."""
-        while (state := self.state(docname)) is None:
-            self.check_build()
-            time.sleep(POLL_S)
+        ((_, state),) = self.arrivals([docname])
         if state == "failed":
             raise RuntimeError(f"{docname}: its notebook raised in the build (the traceback is in "
                                "the build's output)")
@@ -261,16 +272,9 @@ def _read_as_ready(builder, docnames: list[str]) -> None:
 
     def arrivals():
         yield from now
-        pending = list(awaited)
-        while pending:
-            # a failed page is read too: its source-read stops the build with the reason
-            arrived = [d for d in pending if ready.state(d) is not None]
-            if not arrived:
-                ready.check_build()
-                time.sleep(POLL_S)
-            for docname in arrived:
-                pending.remove(docname)
-                yield docname
+        # a failed page is read too: its source-read stops the build with the reason
+        for docname, _ in ready.arrivals(awaited):
+            yield docname
 
     for docname in status_iterator(arrivals(), __("reading sources... "), "purple", len(names),
                                    builder.app.verbosity):
@@ -308,7 +312,8 @@ def _number_figures_from_memory(app):
         if not in_memory or "get_doctree" in vars(env):
             return original(self, env)
         stored = env.get_doctree
-        env.get_doctree = lambda docname: in_memory[docname] if docname in in_memory else stored(docname)
+        env.get_doctree = lambda docname: (in_memory[docname] if docname in in_memory
+                                           else stored(docname))
         try:
             return original(self, env)
         finally:

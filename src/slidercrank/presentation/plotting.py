@@ -120,13 +120,17 @@ def render_png(fig, dpi=None, tight=None) -> bytes:
         dpi = fig.dpi if dpi == "figure" else dpi
     dpi = float(positive("dpi", scalar("dpi", dpi)))
     tight = mpl.rcParams["savefig.bbox"] == "tight" if tight is None else flag("tight", tight)
-    canvas = fig.canvas
-    if not tight or not isinstance(canvas, FigureCanvasAgg) \
-            or type(canvas).print_png is not FigureCanvasAgg.print_png:
+
+    def savefig_png() -> bytes:
         buf = io.BytesIO()
         with mpl.rc_context({"savefig.bbox": "tight" if tight else None}):
             fig.savefig(buf, format="png", dpi=dpi)
         return buf.getvalue()
+
+    canvas = fig.canvas
+    if not tight or not isinstance(canvas, FigureCanvasAgg) \
+            or type(canvas).print_png is not FigureCanvasAgg.print_png:
+        return savefig_png()
     pad = mpl.rcParams["savefig.pad_inches"]
     saved = fig.dpi, canvas.manager, canvas._device_pixel_ratio, canvas._is_saving
     try:
@@ -145,9 +149,7 @@ def render_png(fig, dpi=None, tight=None) -> bytes:
             return buf.getvalue()
     finally:
         fig.dpi, canvas.manager, canvas._device_pixel_ratio, canvas._is_saving = saved
-    buf = io.BytesIO()                     # an artist outside the canvas: the canvas must grow
-    fig.savefig(buf, format="png", dpi=dpi, bbox_inches="tight")
-    return buf.getvalue()
+    return savefig_png()                   # an artist outside the canvas: the canvas must grow
 
 
 def _png_size(png: bytes) -> tuple[int, int]:
